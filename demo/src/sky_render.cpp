@@ -1,0 +1,188 @@
+// sky-render: renders a scene offscreen (EGL or OSMesa) and writes physical float EXR and/or
+// tone-mapped PNG, printing where it wrote them and how long each pass took.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_args.h"
+#include "sky/context.h"
+#include "sky/renderer.h"
+
+namespace {
+
+using sky::cli::FlagSpec;
+using sky::cli::UsageError;
+
+const std::vector<FlagSpec> kFlags = {
+    {"--help", false, false, "print this help"},
+    {"--backend", true, false, "egl|osmesa (default egl: EGL surfaceless, device platform as fallback)"},
+    {"--preset", true, false, "atmosphere preset name (default earth)"},
+    {"--atmosphere", true, false, "JSON atmosphere file (instead of --preset)"},
+    {"--scene", true, false, "JSON scene file; the flags below override its fields"},
+    {"--width", true, false, "image width in pixels [1, 8192] (default 640)"},
+    {"--height", true, false, "image height in pixels [1, 8192] (default 360)"},
+    {"--projection", true, false, "perspective|equirect (equirect: column 0 looks towards the sun's azimuth)"},
+    {"--camera-altitude", true, false, "camera altitude above the ground, m [0, 1e8]"},
+    {"--camera-heading", true, false, "azimuth the camera looks towards, degrees [-360, 360]"},
+    {"--camera-pitch", true, false, "elevation of the view axis, degrees [-90, 90]"},
+    {"--fov", true, false, "vertical field of view, degrees [1, 179]"},
+    {"--sun-zenith", true, false, "sun zenith angle, degrees [0, 180]"},
+    {"--sun-azimuth", true, false, "sun azimuth, degrees [-360, 360]"},
+    {"--primary-steps", true, false, "brute-force march: steps along the view ray [1, 1024]"},
+    {"--light-steps", true, false, "brute-force march: steps towards the sun [1, 256]"},
+    {"--ev100", true, false, "exposure value for the PNG, EV100 [-10, 30] (default 14)"},
+    {"--frames", true, false, "render this many frames and report the median pass times [1, 1000]"},
+    {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
+    {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
+    {"--plan", false, false, "print the frame plan and exit without rendering"},
+};
+
+const char* kUsage =
+    "usage: sky-render [--backend egl|osmesa] [--preset NAME | --atmosphere FILE | --scene FILE]\n"
+    "                  [--width W] [--height H] [--projection perspective|equirect] ...\n"
+    "                  --out FILE.exr|FILE.png [--out ...] [--stats FILE.json]\n"
+    "Renders the scene offscreen. Radiance in the EXR is W m^-2 sr^-1 nm^-1 at 680/550/440 nm.";
+
+// Checks up front that `path` can be created, so a long render does not end in a lost file.
+void checkWritable(const std::string& flag, const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
+  if (!std::filesystem::is_directory(dir)) throw UsageError(flag + " " + path + ": directory does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(flag + " " + path + ": directory is not writable");
+  if (std::filesystem::is_directory(p)) throw UsageError(flag + " " + path + ": is a directory");
+}
+
+sky::Scene sceneFromArgs(const sky::cli::Args& args) {
+  sky::Scene s = args.has("--scene") ? sky::loadSceneFile(args.str("--scene")) : sky::Scene{};
+  if (args.has("--preset") && args.has("--atmosphere")) throw UsageError("give --preset or --atmosphere, not both");
+  if (args.has("--preset")) s.atmosphere = {args.str("--preset"), ""};
+  if (args.has("--atmosphere")) s.atmosphere = {"", args.str("--atmosphere")};
+  if (args.has("--width")) s.width = args.integer("--width", 1, 8192);
+  if (args.has("--height")) s.height = args.integer("--height", 1, 8192);
+  if (args.has("--projection")) {
+    try {
+      s.camera.projection = sky::parseProjection(args.str("--projection"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--projection must be perspective|equirect (got '" + args.str("--projection") + "')");
+    }
+  }
+  if (args.has("--camera-altitude")) s.camera.altitude_m = args.number("--camera-altitude", 0, 1e8);
+  if (args.has("--camera-heading")) s.camera.heading_deg = args.number("--camera-heading", -360, 360);
+  if (args.has("--camera-pitch")) s.camera.pitch_deg = args.number("--camera-pitch", -90, 90);
+  if (args.has("--fov")) s.camera.fov_deg = args.number("--fov", 1, 179);
+  if (args.has("--sun-zenith")) s.sun.zenith_deg = args.number("--sun-zenith", 0, 180);
+  if (args.has("--sun-azimuth")) s.sun.azimuth_deg = args.number("--sun-azimuth", -360, 360);
+  if (args.has("--primary-steps")) s.sky_march.primary_steps = args.integer("--primary-steps", 1, 1024);
+  if (args.has("--light-steps")) s.sky_march.light_steps = args.integer("--light-steps", 1, 256);
+  if (args.has("--ev100")) s.exposure.ev100 = args.number("--ev100", -10, 30);
+  return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int run(int argc, char** argv) {
+  const sky::cli::Args args(argc, argv, kFlags);
+  if (args.has("--help")) {
+    std::cout << sky::cli::helpText(kUsage, kFlags);
+    return 0;
+  }
+  const sky::Backend backend = args.has("--backend") ? [&] {
+    try {
+      return sky::parseBackend(args.str("--backend"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }() : sky::Backend::Egl;
+  const sky::Scene scene = sceneFromArgs(args);
+  const std::vector<std::string> outs = args.all("--out");
+  bool want_png = false;
+  for (const std::string& o : outs) {
+    const std::string ext = std::filesystem::path(o).extension().string();
+    if (ext != ".exr" && ext != ".png") throw UsageError("--out " + o + ": must end in .exr or .png");
+    want_png = want_png || ext == ".png";
+    checkWritable("--out", o);
+  }
+  if (args.has("--stats")) checkWritable("--stats", args.str("--stats"));
+  if (outs.empty() && !args.has("--stats") && !args.has("--plan")) {
+    throw UsageError("nothing to write: give --out FILE.exr|FILE.png and/or --stats FILE.json");
+  }
+  const int frames = args.has("--frames") ? args.integer("--frames", 1, 1000) : 1;
+
+  auto context = sky::createOffscreenContext(backend);
+  sky::Renderer renderer(*context);
+  renderer.setScene(scene, sky::OutputRequest{want_png});
+  if (args.has("--plan")) {
+    std::cout << renderer.plan().toJson() << "\n";
+    return 0;
+  }
+
+  std::map<std::string, std::vector<double>> gpu, cpu;
+  std::vector<std::string> order;
+  for (int f = 0; f < frames; ++f) {
+    for (const sky::PassTime& t : renderer.renderFrame()) {
+      if (f == 0) order.push_back(t.name);
+      gpu[t.name].push_back(t.gpu_ms);
+      cpu[t.name].push_back(t.cpu_ms);
+    }
+  }
+  const sky::ContextInfo& info = context->info();
+  std::printf("sky-render: %s, %s (%s), %dx%d, %d frame(s)\n", info.backend.c_str(), info.renderer.c_str(),
+              info.version.c_str(), scene.width, scene.height, frames);
+  nlohmann::json passes = nlohmann::json::array();
+  for (const std::string& name : order) {
+    const double g = median(gpu[name]), c = median(cpu[name]);
+    std::printf("  pass %-18s gpu %9.3f ms   wall %9.3f ms\n", name.c_str(), g, c);
+    passes.push_back({{"name", name}, {"gpu_ms", g}, {"wall_ms", c}, {"frames", frames}});
+  }
+  for (const std::string& o : outs) {
+    const bool png = std::filesystem::path(o).extension() == ".png";
+    sky::writeImageFile(o, png ? renderer.readTonemapped() : renderer.readRadiance());
+    std::printf("  wrote %s (%s)\n", o.c_str(), png ? "tone-mapped sRGB, 8-bit" : "float, W m^-2 sr^-1 nm^-1");
+  }
+  if (context->glErrorCount() != 0) {
+    std::fprintf(stderr, "sky-render: %d GL error(s) during the frame\n", context->glErrorCount());
+    return 1;
+  }
+  if (args.has("--stats")) {
+    const nlohmann::json stats = {
+        {"renderer", info.renderer}, {"gl_version", info.version}, {"backend", info.backend},
+        {"width", scene.width}, {"height", scene.height}, {"frames", frames},
+        {"plan", nlohmann::json::parse(renderer.plan().toJson())["passes"]}, {"passes", passes}};
+    const std::string path = args.str("--stats");
+    const std::string tmp = path + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << stats.dump(2) << "\n";
+      if (!f) throw std::runtime_error("--stats " + path + ": write failed");
+    }
+    std::filesystem::rename(tmp, path);
+    std::printf("  wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sky-render: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sky-render: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sky-render: error: %s\n", e.what());
+    return 1;
+  }
+}

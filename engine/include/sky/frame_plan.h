@@ -1,0 +1,39 @@
+#pragma once
+// The frame plan: the ordered list of passes a scene needs, with their shader permutations and
+// the reason each is there. The renderer runs exactly these passes and allocates only what they
+// use, so leaving a feature out of a scene leaves its cost out of the frame.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sky/scene.h"
+
+namespace sky {
+
+struct PlannedPass {
+  std::string name;                  // one name across driver, shader, reference and test
+  std::string stage;                 // "fragment" | "compute"
+  std::vector<std::string> shaders;  // files under shaders/
+  std::vector<std::pair<std::string, std::string>> defines;  // permutation
+  std::string reason;
+  // Density evaluations per pixel (machine-independent cost), and the shader loop iterations
+  // one invocation runs (llvmpipe caps these at 65535 per invocation; see docs/llvmpipe.md).
+  long long samples_per_pixel = 0;
+  long long loop_iterations = 0;
+};
+
+struct FramePlan {
+  std::vector<PlannedPass> passes;
+  bool has(const std::string& name) const;
+  std::string toJson() const;  // {"passes":[{"name":...,"stage":...,"defines":{...},"reason":...}]}
+};
+
+// What the caller reads back: the physical float image always; the tone-mapped 8-bit image only
+// when asked (a float EXR capture plans no tonemap pass).
+struct OutputRequest {
+  bool tonemapped = false;
+};
+
+FramePlan planFrame(const Scene& scene, const OutputRequest& output);
+
+}  // namespace sky

@@ -1,0 +1,98 @@
+#include "atmosphere/atmosphere_params.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "reference/atmosphere_file.h"
+
+namespace sky {
+namespace {
+
+// Shader constants (atmosphere_params.glsl).
+constexpr int kProfileConstant = 0, kProfileExponential = 1, kProfileLayers = 2;
+constexpr int kPhaseUniform = 0, kPhaseRayleigh = 1, kPhaseHG = 2, kPhaseCornetteShanks = 3,
+              kPhaseTwoLobeHG = 4;
+
+void copy3(float dst[4], const std::vector<double>& src, const std::string& what) {
+  if (src.size() != 3) throw std::invalid_argument(what + " must have 3 channel values");
+  for (int c = 0; c < 3; ++c) dst[c] = static_cast<float>(src[static_cast<size_t>(c)]);
+  dst[3] = 0.0f;
+}
+
+int phaseKind(const ref::PhaseFunction& p, const std::string& where) {
+  using K = ref::PhaseFunction::Kind;
+  switch (p.kind) {
+    case K::Uniform: return kPhaseUniform;
+    case K::Rayleigh: return kPhaseRayleigh;
+    case K::HenyeyGreenstein: return kPhaseHG;
+    case K::CornetteShanks: return kPhaseCornetteShanks;
+    case K::TwoLobeHG: return kPhaseTwoLobeHG;
+    case K::JendersieDeon: break;
+  }
+  throw std::invalid_argument(where + ".phase: the GPU atmosphere supports uniform, rayleigh, hg, "
+                              "cornette-shanks and two-lobe-hg");
+}
+
+}  // namespace
+
+GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
+  GpuAtmosphere g{};
+  if (a.components.size() > 4) {
+    throw std::invalid_argument("atmosphere.components: the GPU path holds at most 4 (got " +
+                                std::to_string(a.components.size()) + ")");
+  }
+  copy3(g.solar_irradiance, a.solar_irradiance, "atmosphere.solar_irradiance");
+  copy3(g.ground_albedo, a.ground_albedo, "atmosphere.ground_albedo");
+  g.bottom_radius = static_cast<float>(a.bottom_radius_m);
+  g.top_radius = static_cast<float>(a.top_radius_m);
+  g.sun_angular_radius = static_cast<float>(a.sun_angular_radius_rad);
+  g.component_count = static_cast<int>(a.components.size());
+  for (size_t i = 0; i < a.components.size(); ++i) {
+    const ref::Component& c = a.components[i];
+    const std::string where = "atmosphere.components[" + std::to_string(i) + "] (" + c.name + ")";
+    GpuMediumComponent& o = g.components[i];
+    copy3(o.sigma_s, c.sigma_s, where + ".sigma_s");
+    copy3(o.sigma_a, c.sigma_a, where + ".sigma_a");
+    for (double e : c.sigma_e) {
+      if (e != 0.0) throw std::invalid_argument(where + ".sigma_e: emission is not on the GPU path; must be 0");
+    }
+    o.phase[0] = static_cast<float>(c.phase.g);
+    o.phase[1] = static_cast<float>(c.phase.g_back);
+    o.phase[2] = static_cast<float>(c.phase.weight);
+    o.kind[1] = phaseKind(c.phase, where);
+    using PK = ref::DensityProfile::Kind;
+    switch (c.density.kind) {
+      case PK::Constant: o.kind[0] = kProfileConstant; break;
+      case PK::Exponential:
+        o.kind[0] = kProfileExponential;
+        o.profile[0] = static_cast<float>(c.density.scale_height_m);
+        break;
+      case PK::Layers: {
+        const auto& alt = c.density.layer_altitude_m;
+        const auto& rho = c.density.layer_density;
+        if (alt.size() < 2 || alt.size() > 4 || rho.size() != alt.size()) {
+          throw std::invalid_argument(where + ".density.layers: the GPU path takes 2 to 4 breakpoints");
+        }
+        o.kind[0] = kProfileLayers;
+        o.kind[2] = static_cast<int>(alt.size());
+        for (size_t k = 0; k < 4; ++k) {
+          const size_t j = k < alt.size() ? k : alt.size() - 1;
+          o.layer_altitude[k] = static_cast<float>(alt[j]);
+          o.layer_density[k] = static_cast<float>(rho[j]);
+        }
+        break;
+      }
+      case PK::Grid:
+        throw std::invalid_argument(where + ".density: 3D grids are cloud media, not atmosphere layers, "
+                                    "on the GPU path");
+    }
+  }
+  return g;
+}
+
+ref::Atmosphere loadChannelAtmosphere(const std::string& preset, const std::string& file) {
+  const std::vector<double> wl(kChannelWavelengthsNm.begin(), kChannelWavelengthsNm.end());
+  return file.empty() ? ref::loadPreset(preset, wl) : ref::loadAtmosphereFile(file, wl);
+}
+
+}  // namespace sky

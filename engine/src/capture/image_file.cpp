@@ -1,0 +1,76 @@
+#include "sky/image.h"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <filesystem>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+
+namespace sky {
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+void writeImageFile(const std::string& path, const Image& image) {
+  const std::string ext = extensionOf(path);
+  if (ext != ".exr" && ext != ".png") {
+    throw std::runtime_error(path + ": output must end in .exr or .png");
+  }
+  if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
+      image.pixels.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
+    throw std::runtime_error(path + ": image has inconsistent size");
+  }
+  // Temporary beside the target so the rename is atomic on one file system; the extension stays
+  // last so OpenImageIO picks the format from it.
+  const std::filesystem::path target(path);
+  const std::filesystem::path tmp =
+      target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out) throw std::runtime_error(path + ": no writer for this format");
+  const bool is_exr = ext == ".exr";
+  OIIO::ImageSpec spec(image.width, image.height, image.channels,
+                       is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  if (is_exr) spec.attribute("compression", "zip");
+  if (!out->open(tmp.string(), spec)) {
+    throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
+  }
+  // For PNG OpenImageIO converts float [0,1] to 8-bit with rounding.
+  const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) && out->close();
+  if (!ok) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": write failed (" + out->geterror() + ")");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot rename the finished file into place");
+  }
+}
+
+Image readImageFile(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw std::runtime_error(path + ": cannot open (" + OIIO::geterror() + ")");
+  const OIIO::ImageSpec& spec = in->spec();
+  Image img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = spec.nchannels;
+  img.pixels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
+  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+    throw std::runtime_error(path + ": read failed (" + in->geterror() + ")");
+  }
+  in->close();
+  return img;
+}
+
+}  // namespace sky

@@ -1,0 +1,176 @@
+#include "sky/renderer.h"
+
+#include <stdexcept>
+
+#include "atmosphere/atmosphere_params.h"
+#include "atmosphere/brute_force_sky.h"
+#include "frame/pass_context.h"
+#include "frame/render_targets.h"
+#include "frame/view_params.h"
+#include "gl/gpu_timer.h"
+#include "gl/shader_cache.h"
+#include "post/tonemap.h"
+
+namespace sky {
+namespace {
+
+// Restores the GL bindings a pass may change, so the host's state survives a frame.
+class GlStateGuard {
+ public:
+  GlStateGuard() {
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb_);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb_);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
+    glGetIntegerv(GL_VIEWPORT, viewport_);
+    blend_ = glIsEnabled(GL_BLEND);
+    depth_ = glIsEnabled(GL_DEPTH_TEST);
+  }
+  ~GlStateGuard() {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb_));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb_));
+    glUseProgram(static_cast<GLuint>(program_));
+    glBindVertexArray(static_cast<GLuint>(vao_));
+    glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+    blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+    depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+  }
+
+ private:
+  GLint draw_fb_ = 0, read_fb_ = 0, program_ = 0, vao_ = 0, viewport_[4] = {};
+  GLboolean blend_ = GL_FALSE, depth_ = GL_FALSE;
+};
+
+Image readTarget(const RenderTarget& t, int channels) {
+  Image img;
+  img.width = t.width;
+  img.height = t.height;
+  img.channels = channels;
+  std::vector<float> rgba(static_cast<size_t>(t.width) * t.height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(t.texture.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(rgba.size() * sizeof(float)),
+                    rgba.data());
+  // GL rows run bottom to top; images here run top to bottom.
+  img.pixels.resize(static_cast<size_t>(t.width) * t.height * channels);
+  for (int y = 0; y < t.height; ++y) {
+    const size_t src_row = static_cast<size_t>(t.height - 1 - y) * t.width;
+    for (int x = 0; x < t.width; ++x) {
+      for (int c = 0; c < channels; ++c) {
+        img.pixels[(static_cast<size_t>(y) * t.width + x) * channels + c] = rgba[(src_row + x) * 4 + c];
+      }
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Context& context;
+  gl::ShaderCache shaders;
+  gl::GpuTimers timers;
+  RenderTargets targets;
+  gl::VertexArray empty_vao = gl::createVertexArray();
+  gl::Buffer atmosphere_block = gl::createBuffer();
+  gl::Buffer view_block = gl::createBuffer();
+  gl::Buffer post_block = gl::createBuffer();
+  Scene scene;
+  FramePlan plan;
+  std::string loaded_atmosphere;  // preset|file key of what atmosphere_block holds
+  bool has_scene = false;
+
+  Impl(Context& c, const RendererOptions& o)
+      : context(c),
+        shaders(o.shader_dir.empty() ? gl::defaultShaderRoot() : o.shader_dir),
+        timers(o.synchronous_timing) {
+    glNamedBufferStorage(atmosphere_block.id(), sizeof(GpuAtmosphere), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(view_block.id(), sizeof(GpuView), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(post_block.id(), sizeof(GpuPost), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  }
+};
+
+Renderer::Renderer(Context& context, RendererOptions options)
+    : impl_(std::make_unique<Impl>(context, options)) {}
+
+Renderer::~Renderer() = default;
+
+namespace {
+
+// llvmpipe stops every loop of a shader invocation once the invocation has run 65535 loop
+// iterations in total (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS), silently: a march beyond it
+// returns a wrong image. Refuse such a plan instead (measured: docs/llvmpipe.md).
+void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
+  constexpr long long kLlvmpipeLoopLimit = 65535;
+  if (info.renderer.find("llvmpipe") == std::string::npos) return;
+  for (const PlannedPass& p : plan.passes) {
+    if (p.loop_iterations > kLlvmpipeLoopLimit) {
+      throw std::invalid_argument(
+          p.name + " needs " + std::to_string(p.loop_iterations) + " shader loop iterations per pixel; "
+          "llvmpipe runs at most 65535 (for brute_force_sky: primary_steps * (light_steps + 1) + light_steps "
+          "must be <= 65535)");
+    }
+  }
+}
+
+}  // namespace
+
+void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
+  FramePlan plan = planFrame(scene, output);  // validates
+  checkDriverLimits(plan, impl_->context.info());
+  // The atmosphere definition is re-read only when it changes.
+  const std::string key = scene.atmosphere.preset + "|" + scene.atmosphere.file;
+  if (key != impl_->loaded_atmosphere) {
+    const GpuAtmosphere gpu = toGpuAtmosphere(loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file));
+    glNamedBufferSubData(impl_->atmosphere_block.id(), 0, sizeof gpu, &gpu);
+    impl_->loaded_atmosphere = key;
+  }
+  const GpuView view = makeGpuView(scene);
+  glNamedBufferSubData(impl_->view_block.id(), 0, sizeof view, &view);
+  impl_->scene = scene;
+  impl_->plan = std::move(plan);
+  impl_->has_scene = true;
+}
+
+const FramePlan& Renderer::plan() const { return impl_->plan; }
+const Scene& Renderer::scene() const { return impl_->scene; }
+
+std::vector<PassTime> Renderer::renderFrame() {
+  if (!impl_->has_scene) throw std::logic_error("Renderer::renderFrame before setScene");
+  GlStateGuard guard;
+  PassContext ctx{impl_->shaders, impl_->targets, impl_->scene, impl_->empty_vao.id(),
+                  impl_->atmosphere_block.id(), impl_->view_block.id(), impl_->post_block.id()};
+  for (const PlannedPass& pass : impl_->plan.passes) {
+    impl_->timers.begin(pass.name);
+    if (pass.name == "brute_force_sky") runBruteForceSky(ctx, pass);
+    else if (pass.name == "tonemap") runTonemap(ctx, pass);
+    else throw std::logic_error("no driver for planned pass " + pass.name);
+    impl_->timers.end();
+    gl::pollErrors(pass.name.c_str());
+  }
+  std::vector<PassTime> out;
+  for (const gl::PassTiming& t : impl_->timers.collect()) out.push_back({t.name, t.gpu_ms, t.cpu_ms});
+  return out;
+}
+
+Image Renderer::readRadiance() const {
+  const RenderTarget* t = impl_->targets.find("radiance");
+  if (!t) throw std::logic_error("readRadiance: no frame rendered");
+  return readTarget(*t, 3);
+}
+
+Image Renderer::readTonemapped() const {
+  const RenderTarget* t = impl_->targets.find("tonemapped");
+  if (!t || !impl_->plan.has("tonemap")) throw std::logic_error("readTonemapped: no tonemap pass planned");
+  return readTarget(*t, 3);
+}
+
+void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const {
+  const RenderTarget* t = impl_->targets.find("tonemapped");
+  if (!t) throw std::logic_error("blitTonemapped: no tonemap pass planned");
+  glBlitNamedFramebuffer(t->framebuffer.id(), framebuffer, 0, 0, t->width, t->height, 0, 0, width, height,
+                         GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+std::vector<std::string> Renderer::allocatedTextures() const { return impl_->targets.names(); }
+
+}  // namespace sky

@@ -1,0 +1,131 @@
+#include "sky/scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace sky {
+namespace {
+
+void checkRange(const char* field, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream s;
+    s << field << " must be in [" << lo << ", " << hi << "] (got " << v << ")";
+    throw std::invalid_argument(s.str());
+  }
+}
+
+void checkRange(const char* field, int v, int lo, int hi) {
+  if (v < lo || v > hi) {
+    throw std::invalid_argument(std::string(field) + " must be in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "] (got " + std::to_string(v) + ")");
+  }
+}
+
+// Reads j[key] into out when present; rejects keys the scene format does not have.
+template <typename T>
+void read(const nlohmann::json& j, const char* key, T& out, const std::string& where) {
+  if (!j.contains(key)) return;
+  try {
+    out = j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(where + "." + key + " has the wrong type");
+  }
+}
+
+void rejectUnknown(const nlohmann::json& j, const std::set<std::string>& known, const std::string& where) {
+  if (!j.is_object()) throw std::invalid_argument(where + " must be an object");
+  for (const auto& [k, v] : j.items()) {
+    (void)v;
+    if (!known.count(k)) throw std::invalid_argument("unknown field " + where + "." + k);
+  }
+}
+
+}  // namespace
+
+std::string projectionName(Projection p) { return p == Projection::Equirect ? "equirect" : "perspective"; }
+
+Projection parseProjection(const std::string& name) {
+  if (name == "perspective") return Projection::Perspective;
+  if (name == "equirect") return Projection::Equirect;
+  throw std::invalid_argument("projection must be perspective|equirect (got '" + name + "')");
+}
+
+void validateScene(const Scene& s) {
+  checkRange("sun.zenith_deg", s.sun.zenith_deg, 0.0, 180.0);
+  checkRange("sun.azimuth_deg", s.sun.azimuth_deg, -360.0, 360.0);
+  checkRange("camera.altitude_m", s.camera.altitude_m, 0.0, 1e8);
+  checkRange("camera.heading_deg", s.camera.heading_deg, -360.0, 360.0);
+  checkRange("camera.pitch_deg", s.camera.pitch_deg, -90.0, 90.0);
+  checkRange("camera.fov_deg", s.camera.fov_deg, 1.0, 179.0);
+  checkRange("sky_march.primary_steps", s.sky_march.primary_steps, 1, 1024);
+  checkRange("sky_march.light_steps", s.sky_march.light_steps, 1, 256);
+  checkRange("exposure.ev100", s.exposure.ev100, -10.0, 30.0);
+  checkRange("width", s.width, 1, 8192);
+  checkRange("height", s.height, 1, 8192);
+  if (s.atmosphere.preset.empty() && s.atmosphere.file.empty()) {
+    throw std::invalid_argument("atmosphere needs a preset or a file");
+  }
+}
+
+Scene loadSceneFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("--scene: cannot read " + path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::invalid_argument("--scene " + path + ": " + e.what());
+  }
+  Scene s;
+  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky_march", "exposure", "width", "height"}, "scene");
+  if (j.contains("atmosphere")) {
+    const auto& a = j["atmosphere"];
+    rejectUnknown(a, {"preset", "file"}, "atmosphere");
+    read(a, "preset", s.atmosphere.preset, "atmosphere");
+    read(a, "file", s.atmosphere.file, "atmosphere");
+  }
+  if (j.contains("sun")) {
+    const auto& a = j["sun"];
+    rejectUnknown(a, {"zenith_deg", "azimuth_deg"}, "sun");
+    read(a, "zenith_deg", s.sun.zenith_deg, "sun");
+    read(a, "azimuth_deg", s.sun.azimuth_deg, "sun");
+  }
+  if (j.contains("camera")) {
+    const auto& a = j["camera"];
+    rejectUnknown(a, {"altitude_m", "projection", "heading_deg", "pitch_deg", "fov_deg"}, "camera");
+    read(a, "altitude_m", s.camera.altitude_m, "camera");
+    std::string projection = projectionName(s.camera.projection);
+    read(a, "projection", projection, "camera");
+    s.camera.projection = parseProjection(projection);
+    read(a, "heading_deg", s.camera.heading_deg, "camera");
+    read(a, "pitch_deg", s.camera.pitch_deg, "camera");
+    read(a, "fov_deg", s.camera.fov_deg, "camera");
+  }
+  if (j.contains("sky_march")) {
+    const auto& a = j["sky_march"];
+    rejectUnknown(a, {"primary_steps", "light_steps"}, "sky_march");
+    read(a, "primary_steps", s.sky_march.primary_steps, "sky_march");
+    read(a, "light_steps", s.sky_march.light_steps, "sky_march");
+  }
+  if (j.contains("exposure")) {
+    const auto& a = j["exposure"];
+    rejectUnknown(a, {"ev100"}, "exposure");
+    read(a, "ev100", s.exposure.ev100, "exposure");
+  }
+  read(j, "width", s.width, "scene");
+  read(j, "height", s.height, "scene");
+  // A relative atmosphere file is relative to the scene file.
+  if (!s.atmosphere.file.empty() && s.atmosphere.file.front() != '/') {
+    const auto slash = path.find_last_of('/');
+    if (slash != std::string::npos) s.atmosphere.file = path.substr(0, slash + 1) + s.atmosphere.file;
+  }
+  validateScene(s);
+  return s;
+}
+
+}  // namespace sky

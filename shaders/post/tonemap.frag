@@ -1,0 +1,27 @@
+#version 450 core
+// tonemap: physical radiance -> display. The channels hold spectral radiance at (680, 550, 440)
+// nm; spectral_to_srgb (computed on the CPU from the CIE 1931 functions) turns them into linear
+// sRGB scaled so that Y is luminance in cd m^-2. Exposure, then the ACES fit (Narkowicz 2015),
+// then the sRGB transfer function. Only here does the image leave physical units.
+layout(binding = 0) uniform sampler2D radiance;
+
+layout(std140, binding = 2) uniform PostBlock {
+  mat3 spectral_to_srgb;
+  float exposure;
+} post;
+
+layout(location = 0) out vec4 out_color;
+
+vec3 acesFit(vec3 x) {
+  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+}
+
+vec3 srgbEncode(vec3 c) {
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, greaterThan(c, vec3(0.0031308)));
+}
+
+void main() {
+  const vec3 L = texelFetch(radiance, ivec2(gl_FragCoord.xy), 0).rgb;
+  const vec3 rgb = max(post.spectral_to_srgb * L, vec3(0.0)) * post.exposure;
+  out_color = vec4(srgbEncode(acesFit(rgb)), 1.0);
+}

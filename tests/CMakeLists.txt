@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(reference)
+if(SKY_BUILD_GL)
+  add_subdirectory(gl)
+  add_subdirectory(cli)
+endif()

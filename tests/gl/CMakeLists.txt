@@ -1,0 +1,21 @@
+# GL tests: one binary, run once per backend (one backend per process). The backend comes from
+# SKY_TEST_BACKEND; any GL error during a test fails it.
+file(GLOB SKY_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
+target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_warnings GTest::gtest)
+foreach(backend egl osmesa)
+  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}."
+    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl;${backend}"
+    DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# Shader lint, part 1: glslangValidator on every stage file (includes resolved with -l).
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+file(GLOB_RECURSE SKY_SHADER_STAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+  ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp)
+foreach(stage ${SKY_SHADER_STAGES})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/shaders ${stage})
+  add_test(NAME "glslang.${rel}" COMMAND ${GLSLANG_VALIDATOR} -l ${stage})
+  set_tests_properties("glslang.${rel}" PROPERTIES LABELS "lint")
+endforeach()
