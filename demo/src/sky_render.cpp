@@ -89,6 +89,13 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+long long samplesPerPixel(const sky::FramePlan& plan, const std::string& name) {
+  for (const sky::PlannedPass& p : plan.passes) {
+    if (p.name == name) return p.samples_per_pixel;
+  }
+  return 0;
+}
+
 int run(int argc, char** argv) {
   const sky::cli::Args args(argc, argv, kFlags);
   if (args.has("--help")) {
@@ -125,6 +132,11 @@ int run(int argc, char** argv) {
     return 0;
   }
 
+  // A warm-up frame compiles the shaders and allocates the targets; llvmpipe's first timer
+  // query after context creation is also unreliable. Its wall time is reported on its own.
+  double first_frame_ms = 0;
+  for (const sky::PassTime& t : renderer.renderFrame()) first_frame_ms += t.cpu_ms;
+
   std::map<std::string, std::vector<double>> gpu, cpu;
   std::vector<std::string> order;
   for (int f = 0; f < frames; ++f) {
@@ -135,12 +147,14 @@ int run(int argc, char** argv) {
     }
   }
   const sky::ContextInfo& info = context->info();
-  std::printf("sky-render: %s, %s (%s), %dx%d, %d frame(s)\n", info.backend.c_str(), info.renderer.c_str(),
-              info.version.c_str(), scene.width, scene.height, frames);
+  std::printf("sky-render: %s, %s (%s), %dx%d, median of %d frame(s) after a warm-up frame of %.1f ms\n",
+              info.backend.c_str(), info.renderer.c_str(), info.version.c_str(), scene.width, scene.height,
+              frames, first_frame_ms);
   nlohmann::json passes = nlohmann::json::array();
   for (const std::string& name : order) {
     const double g = median(gpu[name]), c = median(cpu[name]);
-    std::printf("  pass %-18s gpu %9.3f ms   wall %9.3f ms\n", name.c_str(), g, c);
+    std::printf("  pass %-18s gpu %9.3f ms   wall %9.3f ms   %lld samples/pixel\n", name.c_str(), g, c,
+                samplesPerPixel(renderer.plan(), name));
     passes.push_back({{"name", name}, {"gpu_ms", g}, {"wall_ms", c}, {"frames", frames}});
   }
   for (const std::string& o : outs) {
@@ -156,6 +170,7 @@ int run(int argc, char** argv) {
     const nlohmann::json stats = {
         {"renderer", info.renderer}, {"gl_version", info.version}, {"backend", info.backend},
         {"width", scene.width}, {"height", scene.height}, {"frames", frames},
+        {"warmup_frame_wall_ms", first_frame_ms},
         {"plan", nlohmann::json::parse(renderer.plan().toJson())["passes"]}, {"passes", passes}};
     const std::string path = args.str("--stats");
     const std::string tmp = path + ".tmp";
