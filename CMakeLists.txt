@@ -26,6 +26,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(glm REQUIRED)
 
 add_subdirectory(luts)
 if(SKY_BUILD_GL)

@@ -2,7 +2,6 @@
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(glm REQUIRED)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 # The GL loader is generated at build time from the Khronos XML bundled with python3-glad

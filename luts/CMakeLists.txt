@@ -4,7 +4,7 @@ file(GLOB SKY_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/referenc
 add_library(sky_ref STATIC ${SKY_REF_SOURCES})
 add_library(sky::ref ALIAS sky_ref)
 target_include_directories(sky_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sky_ref PUBLIC Threads::Threads nlohmann_json::nlohmann_json
+target_link_libraries(sky_ref PUBLIC Threads::Threads nlohmann_json::nlohmann_json glm::glm
   PRIVATE sky_warnings OpenImageIO::OpenImageIO)
 # The physical tables ship in the source tree and are installed beside the binaries.
 target_compile_definitions(sky_ref PUBLIC SKY_REF_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -37,6 +37,8 @@ const std::vector<FlagSpec> kFlags = {
     {"--light-steps", true, false, "brute-force march: steps towards the sun [1, 256]"},
     {"--ev100", true, false, "exposure value for the PNG, EV100 [-10, 30] (default 14)"},
     {"--frames", true, false, "render this many frames and report the median pass times [1, 1000]"},
+    {"--rebuild-luts", false, false, "rebuild every LUT in each timed frame (to time the LUT passes)"},
+    {"--method", true, false, "sky method: lut|per_pixel|brute_force (default lut)"},
     {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
     {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
     {"--plan", false, false, "print the frame plan and exit without rendering"},
@@ -80,6 +82,13 @@ sky::Scene sceneFromArgs(const sky::cli::Args& args) {
   if (args.has("--primary-steps")) s.sky_march.primary_steps = args.integer("--primary-steps", 1, 1024);
   if (args.has("--light-steps")) s.sky_march.light_steps = args.integer("--light-steps", 1, 256);
   if (args.has("--ev100")) s.exposure.ev100 = args.number("--ev100", -10, 30);
+  if (args.has("--method")) {
+    try {
+      s.sky.method = sky::parseSkyMethod(args.str("--method"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--method must be lut|per_pixel|brute_force (got '" + args.str("--method") + "')");
+    }
+  }
   return s;
 }
 
@@ -132,14 +141,17 @@ int run(int argc, char** argv) {
     return 0;
   }
 
-  // A warm-up frame compiles the shaders and allocates the targets; llvmpipe's first timer
-  // query after context creation is also unreliable. Its wall time is reported on its own.
+  // A warm-up frame compiles the shaders, builds the LUTs and allocates the targets; llvmpipe's
+  // first timer query after context creation is also unreliable. Its wall time is reported on
+  // its own; the timed frames then hold only what a steady frame runs (or, with --rebuild-luts,
+  // the LUT builds too).
   double first_frame_ms = 0;
   for (const sky::PassTime& t : renderer.renderFrame()) first_frame_ms += t.cpu_ms;
 
   std::map<std::string, std::vector<double>> gpu, cpu;
   std::vector<std::string> order;
   for (int f = 0; f < frames; ++f) {
+    if (args.has("--rebuild-luts")) renderer.invalidateLuts();
     for (const sky::PassTime& t : renderer.renderFrame()) {
       if (f == 0) order.push_back(t.name);
       gpu[t.name].push_back(t.gpu_ms);
@@ -171,6 +183,7 @@ int run(int argc, char** argv) {
         {"renderer", info.renderer}, {"gl_version", info.version}, {"backend", info.backend},
         {"width", scene.width}, {"height", scene.height}, {"frames", frames},
         {"warmup_frame_wall_ms", first_frame_ms},
+        {"method", sky::skyMethodName(scene.sky.method)},
         {"plan", nlohmann::json::parse(renderer.plan().toJson())["passes"]}, {"passes", passes}};
     const std::string path = args.str("--stats");
     const std::string tmp = path + ".tmp";

@@ -1,9 +1,17 @@
 #include "sky/renderer.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "atmosphere/atmosphere_params.h"
 #include "atmosphere/brute_force_sky.h"
+#include "atmosphere/irradiance_lut.h"
+#include "atmosphere/lut_texture.h"
+#include "atmosphere/multiple_scattering_lut.h"
+#include "atmosphere/sky_pass.h"
+#include "atmosphere/sky_view_lut.h"
+#include "atmosphere/transmittance_lut.h"
+#include "frame/bindings.h"
 #include "frame/pass_context.h"
 #include "frame/render_targets.h"
 #include "frame/view_params.h"
@@ -74,10 +82,40 @@ struct Renderer::Impl {
   gl::Buffer atmosphere_block = gl::createBuffer();
   gl::Buffer view_block = gl::createBuffer();
   gl::Buffer post_block = gl::createBuffer();
+  LutTexture transmittance_lut, multiple_scattering_lut, irradiance_lut, sky_view_lut;
   Scene scene;
+  OutputRequest output;
   FramePlan plan;
   std::string loaded_atmosphere;  // preset|file key of what atmosphere_block holds
+  double atmosphere_top_altitude_m = 0;
+  // Inputs of the LUTs as last built; a LUT whose key matches is not rebuilt.
+  std::string atmosphere_luts_key, sky_view_key;
   bool has_scene = false;
+
+  std::string atmosphereLutsKey() const {
+    const AtmosphereQuality& q = scene.sky.quality;
+    return loaded_atmosphere + "|" + std::to_string(q.transmittance_width) + "x" + std::to_string(q.transmittance_height) +
+           "/" + std::to_string(q.transmittance_segments) + "|" + std::to_string(q.multiple_scattering_size) + "/" +
+           std::to_string(q.multiple_scattering_steps) + "/" + std::to_string(q.multiple_scattering_sqrt_directions) +
+           "|" + std::to_string(q.irradiance_width) + "x" + std::to_string(q.irradiance_height) + "/" +
+           std::to_string(q.irradiance_steps) + "/" + std::to_string(q.irradiance_sqrt_directions);
+  }
+  std::string skyViewKey() const {
+    const AtmosphereQuality& q = scene.sky.quality;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "|%.9g|%.9g|%dx%d/%d", scene.camera.altitude_m, scene.sun.zenith_deg,
+                  q.sky_view_width, q.sky_view_height, q.sky_view_steps);
+    return atmosphereLutsKey() + buf;
+  }
+  FrameCache cache() const {
+    return {atmosphere_top_altitude_m, atmosphere_luts_key == atmosphereLutsKey(), sky_view_key == skyViewKey()};
+  }
+  void bindLuts() const {
+    glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
+    glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering_lut.id());
+    glBindTextureUnit(binding::kUnitIrradiance, irradiance_lut.id());
+    glBindTextureUnit(binding::kUnitSkyView, sky_view_lut.id());
+  }
 
   Impl(Context& c, const RendererOptions& o)
       : context(c),
@@ -115,36 +153,62 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
 }  // namespace
 
 void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
-  FramePlan plan = planFrame(scene, output);  // validates
-  checkDriverLimits(plan, impl_->context.info());
+  validateScene(scene);
   // The atmosphere definition is re-read only when it changes.
   const std::string key = scene.atmosphere.preset + "|" + scene.atmosphere.file;
   if (key != impl_->loaded_atmosphere) {
-    const GpuAtmosphere gpu = toGpuAtmosphere(loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file));
+    const ref::Atmosphere atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
+    const GpuAtmosphere gpu = toGpuAtmosphere(atm);
     glNamedBufferSubData(impl_->atmosphere_block.id(), 0, sizeof gpu, &gpu);
     impl_->loaded_atmosphere = key;
+    impl_->atmosphere_top_altitude_m = atm.top_radius_m - atm.bottom_radius_m;
   }
   const GpuView view = makeGpuView(scene);
   glNamedBufferSubData(impl_->view_block.id(), 0, sizeof view, &view);
   impl_->scene = scene;
-  impl_->plan = std::move(plan);
+  impl_->output = output;
+  impl_->plan = planFrame(scene, output, impl_->cache());
+  checkDriverLimits(impl_->plan, impl_->context.info());
   impl_->has_scene = true;
 }
 
 const FramePlan& Renderer::plan() const { return impl_->plan; }
+
+void Renderer::invalidateLuts() {
+  impl_->atmosphere_luts_key.clear();
+  impl_->sky_view_key.clear();
+}
 const Scene& Renderer::scene() const { return impl_->scene; }
 
 std::vector<PassTime> Renderer::renderFrame() {
   if (!impl_->has_scene) throw std::logic_error("Renderer::renderFrame before setScene");
+  Impl& m = *impl_;
+  // LUTs built by an earlier frame drop out of this frame's plan.
+  m.plan = planFrame(m.scene, m.output, m.cache());
   GlStateGuard guard;
-  PassContext ctx{impl_->shaders, impl_->targets, impl_->scene, impl_->empty_vao.id(),
-                  impl_->atmosphere_block.id(), impl_->view_block.id(), impl_->post_block.id()};
-  for (const PlannedPass& pass : impl_->plan.passes) {
-    impl_->timers.begin(pass.name);
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockAtmosphere, m.atmosphere_block.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockView, m.view_block.id());
+  PassContext ctx{m.shaders, m.targets, m.scene, m.empty_vao.id(),
+                  m.atmosphere_block.id(), m.view_block.id(), m.post_block.id()};
+  const AtmosphereQuality& q = m.scene.sky.quality;
+  for (const PlannedPass& pass : m.plan.passes) {
+    m.timers.begin(pass.name);
+    m.bindLuts();
     if (pass.name == "brute_force_sky") runBruteForceSky(ctx, pass);
+    else if (pass.name == "transmittance_lut") {
+      runTransmittanceLut(m.shaders, {q.transmittance_width, q.transmittance_height, q.transmittance_segments},
+                          m.transmittance_lut);
+    } else if (pass.name == "multiple_scattering_lut") runMultipleScatteringLut(m.shaders, q, m.multiple_scattering_lut);
+    else if (pass.name == "irradiance_lut") {
+      runIrradianceLut(m.shaders, q, m.irradiance_lut);
+      m.atmosphere_luts_key = m.atmosphereLutsKey();
+    } else if (pass.name == "sky_view_lut") {
+      runSkyViewLut(m.shaders, q, m.sky_view_lut);
+      m.sky_view_key = m.skyViewKey();
+    } else if (pass.name == "sky") runSkyPass(ctx, pass);
     else if (pass.name == "tonemap") runTonemap(ctx, pass);
     else throw std::logic_error("no driver for planned pass " + pass.name);
-    impl_->timers.end();
+    m.timers.end();
     gl::pollErrors(pass.name.c_str());
   }
   std::vector<PassTime> out;
@@ -171,6 +235,25 @@ void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const
                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
-std::vector<std::string> Renderer::allocatedTextures() const { return impl_->targets.names(); }
+std::vector<std::string> Renderer::allocatedTextures() const {
+  std::vector<std::string> names = impl_->targets.names();
+  const std::pair<const char*, const LutTexture*> luts[] = {
+      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering_lut},
+      {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
+  for (const auto& [name, lut] : luts) {
+    if (*lut) names.push_back(name);
+  }
+  return names;
+}
+
+GLuint Renderer::lutTexture(const std::string& name) const {
+  const std::pair<const char*, const LutTexture*> luts[] = {
+      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering_lut},
+      {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
+  for (const auto& [n, lut] : luts) {
+    if (name == n) return lut->id();
+  }
+  throw std::invalid_argument("no LUT named " + name);
+}
 
 }  // namespace sky

@@ -27,5 +27,7 @@ layout(std140, binding = 0) uniform AtmosphereBlock {
   float top_radius;       // m
   float sun_angular_radius;
   int component_count;
+  vec4 kink_altitude[2];  // sorted distinct breakpoints of all layer profiles (m), kink_count used
+  int kink_count;
   MediumComponent components[4];
 } atmosphere;

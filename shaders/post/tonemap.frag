@@ -1,9 +1,11 @@
 #version 450 core
+#extension GL_GOOGLE_include_directive : enable
 // tonemap: physical radiance -> display. The channels hold spectral radiance at (680, 550, 440)
 // nm; spectral_to_srgb (computed on the CPU from the CIE 1931 functions) turns them into linear
 // sRGB scaled so that Y is luminance in cd m^-2. Exposure, then the ACES fit (Narkowicz 2015),
 // then the sRGB transfer function. Only here does the image leave physical units.
-layout(binding = 0) uniform sampler2D radiance;
+#include "../common/bindings.glsl"
+layout(binding = UNIT_RADIANCE) uniform sampler2D radiance;
 
 layout(std140, binding = 2) uniform PostBlock {
   mat3 spectral_to_srgb;

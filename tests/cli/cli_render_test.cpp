@@ -36,6 +36,7 @@ class CliRenderTest : public ::testing::Test {
 };
 
 const std::string kSmallScene = "--width 96 --height 48 --projection equirect --sun-zenith 70 --camera-altitude 500";
+const std::string kBruteForce = " --method brute_force";
 
 TEST_F(CliRenderTest, WritesExrPngAndStats) {
   ASSERT_EQ(render(kSmallScene + " --out " + path("a.exr") + " --out " + path("a.png") + " --stats " + path("s.json")), 0);
@@ -47,9 +48,11 @@ TEST_F(CliRenderTest, WritesExrPngAndStats) {
   std::ifstream in(path("s.json"));
   const nlohmann::json stats = nlohmann::json::parse(in);
   EXPECT_EQ(stats["backend"], "egl-surfaceless");
+  // A steady frame of the LUT method: the LUTs were built in the warm-up frame.
   ASSERT_EQ(stats["plan"].size(), 2u);
-  EXPECT_EQ(stats["plan"][0]["name"], "brute_force_sky");
+  EXPECT_EQ(stats["plan"][0]["name"], "sky");
   EXPECT_EQ(stats["plan"][0]["defines"]["SKY_EQUIRECT"], "1");
+  EXPECT_EQ(stats["plan"][0]["defines"]["SKY_PER_PIXEL_MARCH"], "0");
   EXPECT_EQ(stats["plan"][1]["name"], "tonemap");
   EXPECT_GT(stats["passes"][0]["gpu_ms"].get<double>(), 0.0);
   // No temporary file is left beside the outputs.
@@ -63,7 +66,26 @@ TEST_F(CliRenderTest, ExrOnlyPlansNoTonemap) {
   std::ifstream in(path("s.json"));
   const nlohmann::json stats = nlohmann::json::parse(in);
   ASSERT_EQ(stats["plan"].size(), 1u);
-  EXPECT_EQ(stats["plan"][0]["name"], "brute_force_sky");
+  EXPECT_EQ(stats["plan"][0]["name"], "sky");
+}
+
+TEST_F(CliRenderTest, RebuildLutsTimesEveryLutPass) {
+  ASSERT_EQ(render(kSmallScene + " --rebuild-luts --stats " + path("s.json") + " --out " + path("a.exr")), 0);
+  std::ifstream in(path("s.json"));
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  std::vector<std::string> names;
+  for (const auto& p : stats["passes"]) names.push_back(p["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"transmittance_lut", "multiple_scattering_lut", "irradiance_lut",
+                                             "sky_view_lut", "sky"}));
+}
+
+TEST_F(CliRenderTest, CameraAboveTheAtmospherePlansNoSkyViewLut) {
+  ASSERT_EQ(render("--width 32 --height 16 --camera-altitude 400000 --rebuild-luts --stats " + path("s.json") +
+                   " --out " + path("a.exr")), 0);
+  std::ifstream in(path("s.json"));
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  for (const auto& p : stats["plan"]) EXPECT_NE(p["name"], "sky_view_lut");
+  EXPECT_EQ(stats["plan"].back()["defines"]["SKY_PER_PIXEL_MARCH"], "1");
 }
 
 // Both backends are Mesa's llvmpipe here, but they are separate contexts, loaders and

@@ -10,6 +10,10 @@ foreach(backend egl osmesa)
     DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The EGL device platform, the fallback when surfaceless is missing, forced on.
+gtest_discover_tests(sky_gl_tests TEST_PREFIX "egl-device." TEST_FILTER "ContextTest.*:FloatTargetTest.*"
+  PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=egl;SKY_EGL_PLATFORM=device" LABELS "gl;egl" DISCOVERY_TIMEOUT 60)
+
 # Shader lint, part 1: glslangValidator on every stage file (includes resolved with -l).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 file(GLOB_RECURSE SKY_SHADER_STAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert

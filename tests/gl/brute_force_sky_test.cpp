@@ -56,6 +56,7 @@ std::vector<double> zenithClosedForm(const ref::Atmosphere& atm, double h0) {
 // Radiance of the centre pixel of a 5x5 image looking straight up, sun at the zenith.
 std::vector<double> renderZenith(int primary_steps, double h0) {
   Scene s;
+  s.sky.method = SkyMethod::BruteForce;
   s.width = s.height = 5;
   s.camera.pitch_deg = 90;
   s.camera.altitude_m = h0;
@@ -94,6 +95,7 @@ TEST_F(BruteForceSkyTest, ZenithMatchesClosedFormAndConvergesAtSecondOrder) {
 
 TEST_F(BruteForceSkyTest, ImageIsFiniteNonNegativeAndBrightestTowardsTheSun) {
   Scene s;
+  s.sky.method = SkyMethod::BruteForce;
   s.width = 64;
   s.height = 32;
   s.camera.projection = Projection::Equirect;
@@ -119,6 +121,8 @@ TEST_F(BruteForceSkyTest, SunBelowTheHorizonAndCameraInOrbitStayFinite) {
   for (double sun : {95.0, 108.0, 180.0}) {
     for (double alt : {0.0, 100e3, 36000e3}) {
       Scene s;
+      s.sky.method = SkyMethod::BruteForce;
+  s.sky.method = SkyMethod::BruteForce;
       s.width = 32;
       s.height = 16;
       s.camera.projection = Projection::Equirect;
@@ -137,6 +141,7 @@ TEST_F(BruteForceSkyTest, SunBelowTheHorizonAndCameraInOrbitStayFinite) {
 
 TEST_F(BruteForceSkyTest, MarchBeyondTheDriversLoopLimitIsRefusedNotWrong) {
   Scene s;
+  s.sky.method = SkyMethod::BruteForce;
   s.sky_march.primary_steps = 512;
   s.sky_march.light_steps = 256;
   Renderer r(glContext());
@@ -154,6 +159,7 @@ TEST_F(BruteForceSkyTest, MarchBeyondTheDriversLoopLimitIsRefusedNotWrong) {
 
 TEST_F(BruteForceSkyTest, PlanHoldsOnlyWhatTheOutputNeeds) {
   Scene s;
+  s.sky.method = SkyMethod::BruteForce;
   Renderer r(glContext());
   r.setScene(s, OutputRequest{false});
   EXPECT_TRUE(r.plan().has("brute_force_sky"));

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <string>
 
 #include "gl/debug_output.h"
@@ -18,7 +19,10 @@ TEST_F(ContextTest, GivesOpenGL45CoreWithDebugOutput) {
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
   EXPECT_TRUE(glIsEnabled(GL_DEBUG_OUTPUT));
-  const std::string expected_prefix = testBackend() == Backend::Egl ? "egl" : "osmesa";
+  const char* forced = std::getenv("SKY_EGL_PLATFORM");
+  const std::string expected_prefix = testBackend() == Backend::OSMesa ? "osmesa"
+                                      : forced && std::string(forced) == "device" ? "egl-device"
+                                                                                  : "egl-surfaceless";
   EXPECT_EQ(info.backend.rfind(expected_prefix, 0), 0u) << info.backend;
 }
 

@@ -34,6 +34,14 @@ struct OutputRequest {
   bool tonemapped = false;
 };
 
-FramePlan planFrame(const Scene& scene, const OutputRequest& output);
+// What the renderer still holds from earlier frames; a pass whose inputs did not change is left
+// out of the plan (a static sun and atmosphere recompute no LUT).
+struct FrameCache {
+  double atmosphere_top_altitude_m = 60e3;  // of the scene's atmosphere (decides sky-view vs march)
+  bool atmosphere_luts_valid = false;       // transmittance, multiple-scattering, irradiance LUTs
+  bool sky_view_valid = false;              // sky-view LUT for this camera altitude and sun zenith
+};
+
+FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache = {});
 
 }  // namespace sky

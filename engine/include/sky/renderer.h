@@ -35,6 +35,9 @@ class Renderer {
   const FramePlan& plan() const;
   const Scene& scene() const;
 
+  // Forgets the cached LUTs so the next frame rebuilds them (benchmarks time LUT builds this way).
+  void invalidateLuts();
+
   // Runs the planned passes; returns their timings in plan order.
   std::vector<PassTime> renderFrame();
 
@@ -45,6 +48,9 @@ class Renderer {
 
   // Names of GPU textures currently allocated (for tests of "leave out what is not needed").
   std::vector<std::string> allocatedTextures() const;
+  // GL name of a LUT texture ("transmittance_lut", "multiple_scattering_lut", "irradiance_lut",
+  // "sky_view_lut"); 0 until built. For tests, benchmarks and engines that sample them.
+  unsigned lutTexture(const std::string& name) const;
 
  private:
   struct Impl;

@@ -31,6 +31,35 @@ struct SkyMarchQuality {
   int light_steps = 8;     // [1, 256]
 };
 
+// How the sky is computed.
+//  lut:         sky-view LUT near the camera, per-pixel march where it cannot serve (camera above
+//               the atmosphere); all orders (Hillaire 2020 multiple scattering).
+//  per_pixel:   per-pixel march fed by the transmittance and multiple-scattering LUTs.
+//  brute_force: the single-scattering baseline march (no LUTs), SkyMarchQuality.
+enum class SkyMethod { Lut, PerPixel, BruteForce };
+
+// Quality knobs of the LUT pipeline (sizes in texels, steps per ray).
+struct AtmosphereQuality {
+  int transmittance_width = 256, transmittance_height = 64;  // [4, 4096]
+  int transmittance_segments = 4;                             // Gauss-Legendre segments [1, 64]
+  int multiple_scattering_size = 32;                          // square [4, 256]
+  int multiple_scattering_steps = 20;                         // [1, 256]
+  int multiple_scattering_sqrt_directions = 8;                // [2, 64]
+  int irradiance_width = 64, irradiance_height = 16;          // [4, 1024]
+  int irradiance_steps = 16;                                  // [1, 256]
+  int irradiance_sqrt_directions = 8;                         // [2, 64]
+  int sky_view_width = 192, sky_view_height = 108;            // [4, 4096]
+  int sky_view_steps = 30;                                    // [1, 1024]
+  int per_pixel_steps = 32;                                   // [1, 1024]
+  bool operator==(const AtmosphereQuality&) const = default;
+};
+
+struct SkyDesc {
+  SkyMethod method = SkyMethod::Lut;
+  bool sun_disc = true;
+  AtmosphereQuality quality;
+};
+
 struct ExposureDesc {
   double ev100 = 14.0;  // exposure value at ISO 100; scale = 1 / (1.2 * 2^EV100) on luminance
 };
@@ -39,6 +68,7 @@ struct Scene {
   AtmosphereDesc atmosphere;
   SunDesc sun;
   CameraDesc camera;
+  SkyDesc sky;
   SkyMarchQuality sky_march;
   ExposureDesc exposure;
   int width = 640, height = 360;  // [1, 8192]
@@ -48,6 +78,8 @@ void validateScene(const Scene& scene);
 // Reads a JSON scene file; missing fields keep their defaults, unknown fields are an error.
 Scene loadSceneFile(const std::string& path);
 std::string projectionName(Projection p);
+std::string skyMethodName(SkyMethod m);
+SkyMethod parseSkyMethod(const std::string& name);  // lut|per_pixel|brute_force
 Projection parseProjection(const std::string& name);  // perspective|equirect
 
 }  // namespace sky

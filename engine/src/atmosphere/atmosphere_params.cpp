@@ -1,5 +1,6 @@
 #include "atmosphere/atmosphere_params.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -87,6 +88,17 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
                                     "on the GPU path");
     }
   }
+  // Quadratures split rays where a layer profile has a kink (optical_depth.glsl).
+  std::vector<double> kinks;
+  for (const ref::Component& c : a.components) {
+    if (c.density.kind != ref::DensityProfile::Kind::Layers) continue;
+    kinks.insert(kinks.end(), c.density.layer_altitude_m.begin(), c.density.layer_altitude_m.end());
+  }
+  std::sort(kinks.begin(), kinks.end());
+  kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
+  if (kinks.size() > 8) throw std::invalid_argument("atmosphere: the GPU path takes at most 8 distinct layer breakpoints");
+  g.kink_count = static_cast<int>(kinks.size());
+  for (size_t i = 0; i < kinks.size(); ++i) g.kink_altitude[i] = static_cast<float>(kinks[i]);
   return g;
 }
 

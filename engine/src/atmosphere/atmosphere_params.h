@@ -26,10 +26,13 @@ struct alignas(16) GpuAtmosphere {
   float ground_albedo[4];
   float bottom_radius, top_radius, sun_angular_radius;
   int component_count;
+  float kink_altitude[8];  // sorted distinct layer breakpoints: where the density has kinks
+  int kink_count;
+  int pad[3];
   GpuMediumComponent components[4];
 };
 static_assert(sizeof(GpuMediumComponent) == 112);
-static_assert(sizeof(GpuAtmosphere) == 48 + 4 * 112);
+static_assert(sizeof(GpuAtmosphere) == 96 + 4 * 112);
 
 // Throws std::invalid_argument when the atmosphere cannot be represented on the GPU (more than
 // 4 components, a 3D grid profile, more than 4 layer breakpoints, a phase kind the shader lacks),

@@ -5,8 +5,6 @@ namespace sky {
 void runBruteForceSky(PassContext& ctx, const PlannedPass& pass) {
   const GLuint program = fragmentProgram(ctx, pass);
   RenderTarget& target = ctx.targets.get("radiance", ctx.scene.width, ctx.scene.height, GL_RGBA32F);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, ctx.atmosphere_block);
-  glBindBufferBase(GL_UNIFORM_BUFFER, 1, ctx.view_block);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   drawFullscreen(ctx, target, program);

@@ -22,20 +22,62 @@ std::string FramePlan::toJson() const {
   return nlohmann::json{{"passes", j}}.dump(2);
 }
 
-FramePlan planFrame(const Scene& scene, const OutputRequest& output) {
-  validateScene(scene);
-  FramePlan plan;
-  const bool equirect = scene.camera.projection == Projection::Equirect;
+namespace {
+
+std::string str(long long v) { return std::to_string(v); }
+
+void planBruteForce(const Scene& scene, FramePlan& plan) {
   const long long n = scene.sky_march.primary_steps, m = scene.sky_march.light_steps;
   plan.passes.push_back(
       {"brute_force_sky", "fragment",
        {"common/fullscreen.vert", "atmosphere/brute_force_sky.frag"},
-       {{"SKY_EQUIRECT", equirect ? "1" : "0"}},
-       "per-pixel single-scattering march of the atmosphere (" + projectionName(scene.camera.projection) +
-           " projection, " + std::to_string(scene.sky_march.primary_steps) + " primary x " +
-           std::to_string(scene.sky_march.light_steps) + " light steps)",
+       {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"}},
+       "sky.method brute_force: per-pixel single-scattering march (" + str(n) + " primary x " + str(m) +
+           " light steps), no LUTs",
        // N primary samples, each with M light samples; M more for the ground's sun ray.
        n * (m + 1) + m, n * (m + 1) + m});
+}
+
+void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
+  const AtmosphereQuality& q = scene.sky.quality;
+  if (!cache.atmosphere_luts_valid) {
+    const std::string why = "atmosphere or its LUT quality changed since the last build";
+    // Each smooth piece of a ray (<= 2 halves x (8 kinks + 1)) takes segments x 8 nodes.
+    plan.passes.push_back({"transmittance_lut", "compute", {"atmosphere/transmittance_lut.comp"}, {}, why,
+                           18LL * q.transmittance_segments * 8, 18LL * q.transmittance_segments});
+    const long long ms_dirs = 1LL * q.multiple_scattering_sqrt_directions * q.multiple_scattering_sqrt_directions;
+    plan.passes.push_back({"multiple_scattering_lut", "compute", {"atmosphere/multiple_scattering_lut.comp"}, {}, why,
+                           ms_dirs * q.multiple_scattering_steps, ms_dirs * (q.multiple_scattering_steps + 1)});
+    const long long irr_dirs = 1LL * q.irradiance_sqrt_directions * q.irradiance_sqrt_directions;
+    plan.passes.push_back({"irradiance_lut", "compute", {"atmosphere/irradiance_lut.comp"}, {}, why,
+                           irr_dirs * q.irradiance_steps, irr_dirs * (q.irradiance_steps + 1)});
+  }
+  const bool camera_inside = scene.camera.altitude_m < cache.atmosphere_top_altitude_m;
+  const bool use_sky_view = scene.sky.method == SkyMethod::Lut && camera_inside;
+  if (use_sky_view && !cache.sky_view_valid) {
+    plan.passes.push_back({"sky_view_lut", "compute", {"atmosphere/sky_view_lut.comp"}, {},
+                           "camera altitude, sun zenith or the atmosphere changed",
+                           q.sky_view_steps, q.sky_view_steps});
+  }
+  std::string reason;
+  if (use_sky_view) reason = "sky from the sky-view LUT, ground and sun disc per pixel";
+  else if (!camera_inside) reason = "camera above the atmosphere: per-pixel march (a sky-view LUT cannot serve it)";
+  else reason = "sky.method per_pixel: per-pixel march fed by the transmittance and multiple-scattering LUTs";
+  const long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
+  plan.passes.push_back(
+      {"sky", "fragment", {"common/fullscreen.vert", "atmosphere/sky.frag"},
+       {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
+        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}},
+       reason, per_pixel, per_pixel});
+}
+
+}  // namespace
+
+FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache) {
+  validateScene(scene);
+  FramePlan plan;
+  if (scene.sky.method == SkyMethod::BruteForce) planBruteForce(scene, plan);
+  else planLutSky(scene, cache, plan);
   if (output.tonemapped) {
     plan.passes.push_back({"tonemap", "fragment", {"common/fullscreen.vert", "post/tonemap.frag"}, {},
                            "8-bit sRGB output requested: exposure EV100 " +

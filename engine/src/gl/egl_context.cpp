@@ -4,6 +4,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -40,8 +41,11 @@ class EglContext final : public ContextBase {
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_platform_display) throw std::runtime_error("EGL: eglGetPlatformDisplayEXT is missing");
 
+    // SKY_EGL_PLATFORM=device skips the surfaceless platform (to exercise the fallback).
+    const char* forced = std::getenv("SKY_EGL_PLATFORM");
+    const bool want_surfaceless = !forced || std::strcmp(forced, "device") != 0;
     const char* platform = nullptr;
-    if (hasExtension(client_ext, "EGL_MESA_platform_surfaceless")) {
+    if (want_surfaceless && hasExtension(client_ext, "EGL_MESA_platform_surfaceless")) {
       display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
       platform = "egl-surfaceless";
       if (display_ != EGL_NO_DISPLAY && !eglInitialize(display_, nullptr, nullptr)) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "frame/bindings.h"
 #include "post/spectral_to_srgb.h"
 
 namespace sky {
@@ -23,7 +24,7 @@ void runTonemap(PassContext& ctx, const PlannedPass& pass) {
   RenderTarget& target = ctx.targets.get("tonemapped", radiance->width, radiance->height, GL_RGBA8);
   const GLuint program = fragmentProgram(ctx, pass);
   glBindBufferBase(GL_UNIFORM_BUFFER, 2, ctx.post_block);
-  glBindTextureUnit(0, radiance->texture.id());
+  glBindTextureUnit(binding::kUnitRadiance, radiance->texture.id());
   drawFullscreen(ctx, target, program);
 }
 

@@ -55,7 +55,38 @@ Projection parseProjection(const std::string& name) {
   throw std::invalid_argument("projection must be perspective|equirect (got '" + name + "')");
 }
 
+std::string skyMethodName(SkyMethod m) {
+  switch (m) {
+    case SkyMethod::Lut: return "lut";
+    case SkyMethod::PerPixel: return "per_pixel";
+    case SkyMethod::BruteForce: return "brute_force";
+  }
+  return "?";
+}
+
+SkyMethod parseSkyMethod(const std::string& name) {
+  if (name == "lut") return SkyMethod::Lut;
+  if (name == "per_pixel") return SkyMethod::PerPixel;
+  if (name == "brute_force") return SkyMethod::BruteForce;
+  throw std::invalid_argument("sky.method must be lut|per_pixel|brute_force (got '" + name + "')");
+}
+
 void validateScene(const Scene& s) {
+  const AtmosphereQuality& q = s.sky.quality;
+  checkRange("sky.quality.transmittance_width", q.transmittance_width, 4, 4096);
+  checkRange("sky.quality.transmittance_height", q.transmittance_height, 4, 4096);
+  checkRange("sky.quality.transmittance_segments", q.transmittance_segments, 1, 64);
+  checkRange("sky.quality.multiple_scattering_size", q.multiple_scattering_size, 4, 256);
+  checkRange("sky.quality.multiple_scattering_steps", q.multiple_scattering_steps, 1, 256);
+  checkRange("sky.quality.multiple_scattering_sqrt_directions", q.multiple_scattering_sqrt_directions, 2, 64);
+  checkRange("sky.quality.irradiance_width", q.irradiance_width, 4, 1024);
+  checkRange("sky.quality.irradiance_height", q.irradiance_height, 4, 1024);
+  checkRange("sky.quality.irradiance_steps", q.irradiance_steps, 1, 256);
+  checkRange("sky.quality.irradiance_sqrt_directions", q.irradiance_sqrt_directions, 2, 64);
+  checkRange("sky.quality.sky_view_width", q.sky_view_width, 4, 4096);
+  checkRange("sky.quality.sky_view_height", q.sky_view_height, 4, 4096);
+  checkRange("sky.quality.sky_view_steps", q.sky_view_steps, 1, 1024);
+  checkRange("sky.quality.per_pixel_steps", q.per_pixel_steps, 1, 1024);
   checkRange("sun.zenith_deg", s.sun.zenith_deg, 0.0, 180.0);
   checkRange("sun.azimuth_deg", s.sun.azimuth_deg, -360.0, 360.0);
   checkRange("camera.altitude_m", s.camera.altitude_m, 0.0, 1e8);
@@ -82,7 +113,7 @@ Scene loadSceneFile(const std::string& path) {
     throw std::invalid_argument("--scene " + path + ": " + e.what());
   }
   Scene s;
-  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky_march", "exposure", "width", "height"}, "scene");
+  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky", "sky_march", "exposure", "width", "height"}, "scene");
   if (j.contains("atmosphere")) {
     const auto& a = j["atmosphere"];
     rejectUnknown(a, {"preset", "file"}, "atmosphere");
@@ -105,6 +136,32 @@ Scene loadSceneFile(const std::string& path) {
     read(a, "heading_deg", s.camera.heading_deg, "camera");
     read(a, "pitch_deg", s.camera.pitch_deg, "camera");
     read(a, "fov_deg", s.camera.fov_deg, "camera");
+  }
+  if (j.contains("sky")) {
+    const auto& a = j["sky"];
+    rejectUnknown(a, {"method", "sun_disc", "quality"}, "sky");
+    std::string method = skyMethodName(s.sky.method);
+    read(a, "method", method, "sky");
+    s.sky.method = parseSkyMethod(method);
+    read(a, "sun_disc", s.sky.sun_disc, "sky");
+    if (a.contains("quality")) {
+      const auto& q = a["quality"];
+      AtmosphereQuality& o = s.sky.quality;
+      const std::pair<const char*, int*> fields[] = {
+          {"transmittance_width", &o.transmittance_width}, {"transmittance_height", &o.transmittance_height},
+          {"transmittance_segments", &o.transmittance_segments},
+          {"multiple_scattering_size", &o.multiple_scattering_size},
+          {"multiple_scattering_steps", &o.multiple_scattering_steps},
+          {"multiple_scattering_sqrt_directions", &o.multiple_scattering_sqrt_directions},
+          {"irradiance_width", &o.irradiance_width}, {"irradiance_height", &o.irradiance_height},
+          {"irradiance_steps", &o.irradiance_steps}, {"irradiance_sqrt_directions", &o.irradiance_sqrt_directions},
+          {"sky_view_width", &o.sky_view_width}, {"sky_view_height", &o.sky_view_height},
+          {"sky_view_steps", &o.sky_view_steps}, {"per_pixel_steps", &o.per_pixel_steps}};
+      std::set<std::string> known;
+      for (const auto& [k, p] : fields) known.insert(k);
+      rejectUnknown(q, known, "sky.quality");
+      for (const auto& [k, p] : fields) read(q, k, *p, "sky.quality");
+    }
   }
   if (j.contains("sky_march")) {
     const auto& a = j["sky_march"];

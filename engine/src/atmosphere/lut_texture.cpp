@@ -1,0 +1,26 @@
+#include "atmosphere/lut_texture.h"
+
+namespace sky {
+
+void LutTexture::ensure(int width, int height, bool repeat_u) {
+  if (texture_ && width == width_ && height == height_ && repeat_u == repeat_u_) return;
+  texture_ = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(texture_.id(), 1, GL_RGBA32F, width, height);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_S, repeat_u ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  width_ = width;
+  height_ = height;
+  repeat_u_ = repeat_u;
+}
+
+void LutTexture::dispatch(GLuint program) const {
+  glUseProgram(program);
+  glBindImageTexture(0, texture_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glDispatchCompute(static_cast<GLuint>((width_ + 7) / 8), static_cast<GLuint>((height_ + 7) / 8), 1);
+  // Later passes sample it, or read it back.
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+}  // namespace sky

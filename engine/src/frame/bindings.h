@@ -1,0 +1,8 @@
+#pragma once
+// Texture units and uniform-block bindings shared by all passes (shaders/common/bindings.glsl).
+namespace sky::binding {
+inline constexpr unsigned kBlockAtmosphere = 0, kBlockView = 1, kBlockPost = 2;
+inline constexpr unsigned kUnitTransmittance = 0, kUnitMultipleScattering = 1, kUnitSkyView = 2,
+                          kUnitIrradiance = 3, kUnitAerialPerspective = 4, kUnitDepth = 5,
+                          kUnitRadiance = 7;
+}  // namespace sky::binding

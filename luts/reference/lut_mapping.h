@@ -1,0 +1,23 @@
+#pragma once
+// The LUT parameterizations of shaders/atmosphere/lut_mapping.glsl compiled as C++ in double, so
+// the CPU bakes and the tests address exactly the texels the GPU passes write.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace sky::ref::lut {
+
+using Number = double;
+using vec2 = glm::dvec2;
+using std::acos;
+using std::clamp;
+using std::floor;
+using std::max;
+using std::sqrt;
+
+#define LUT_FN inline
+#include "../../shaders/atmosphere/lut_mapping.glsl"
+#undef LUT_FN
+
+}  // namespace sky::ref::lut

@@ -1,0 +1,47 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// irradiance_lut: sky irradiance on a horizontal plane, E(h, mu_s) = int_{mu > 0} L_sky(w) mu dw
+// per unit... in W m^-2 nm^-1 (solar irradiance included), with L_sky from marchScattering (all
+// orders: single + the multiple-scattering LUT). Directions: cosine-weighted, stratified
+// (sqrt_directions^2 of them), so E = pi * mean(L). The direct sun is not included (the ground
+// shader adds E_sun T_sun mu_s).
+#include "../common/constants.glsl"
+#include "../common/bindings.glsl"
+#include "../common/ray_sphere.glsl"
+#include "atmosphere_params.glsl"
+#include "medium.glsl"
+#include "phase.glsl"
+#include "lut_mapping.glsl"
+#include "transmittance_lookup.glsl"
+#include "multiple_scattering_lookup.glsl"
+#include "scattering_march.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rgba32f) uniform writeonly image2D irradiance_lut;
+layout(location = 0) uniform int ray_steps;
+layout(location = 1) uniform int sqrt_directions;
+
+void main() {
+  const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  const ivec2 size = imageSize(irradiance_lut);
+  if (texel.x >= size.x || texel.y >= size.y) return;
+  const float Rg = atmosphere.bottom_radius, Rt = atmosphere.top_radius;
+  const vec2 h_mu_s = irradianceHMuSFromUv(Rg, Rt, (vec2(texel) + 0.5) / vec2(size), vec2(size));
+  const float h = h_mu_s.x, mu_s = h_mu_s.y;
+  const vec3 o = vec3(0.0, 0.0, Rg + h);
+  const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
+  const int n = sqrt_directions;
+  vec3 sum = vec3(0.0);
+  for (int i = 0; i < n * n; ++i) {
+    // Cosine-weighted: mu = sqrt(u), so pdf = mu / pi.
+    const float u = (float(i / n) + 0.5) / float(n);
+    const float phi = 2.0 * PI * (float(i % n) + 0.5) / float(n);
+    const float mu = sqrt(u);
+    const float sin_t = sqrt(max(1.0 - u, 0.0));
+    const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), mu);
+    bool hits_ground;
+    const float D = viewRayLength(Rg + h, h, mu, hits_ground);
+    sum += marchScattering(o, h, d, s, D, ray_steps).radiance;
+  }
+  imageStore(irradiance_lut, texel, vec4(PI * sum / float(n * n), 1.0));
+}

@@ -1,0 +1,65 @@
+// In-scattering along a view ray, fed by the LUTs: single scattering with the true phase
+// functions and the sun's transmittance from the transmittance LUT, plus the multiple-scattering
+// source sigma_s Psi(h, mu_s) (isotropic) from the multiple-scattering LUT:
+//   L = int_0^D T(0,t) E [ sum_i rho_i sigma_s,i p_i(nu) T_sun(t) + sigma_s(t) Psi(h_t, mu_s,t) ] dt
+// Steps t_i = D ((i + 0.5)/N)^2 (dense near the camera), each integrated with the
+// energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t.
+// Needs constants, ray_sphere, atmosphere_params, medium, phase, lut_mapping,
+// transmittance_lookup, multiple_scattering_lookup.
+
+struct MarchResult {
+  vec3 radiance;       // W m^-2 sr^-1 nm^-1
+  vec3 transmittance;  // over [0, D]
+};
+
+// (1 - exp(-x)) / sigma_t with its series below x = 1e-3.
+vec3 energyConservingStep(vec3 sigma_t, float dt) {
+  const vec3 x = sigma_t * dt;
+  const vec3 series = dt * (1.0 - x * (0.5 - x / 6.0));
+  return mix((1.0 - exp(-x)) / max(sigma_t, vec3(1e-30)), series, lessThan(x, vec3(1e-3)));
+}
+
+// The ray starts at o (planet-centred, inside the atmosphere, altitude h0) along unit d; s is the
+// unit sun direction.
+MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
+  const float R = atmosphere.bottom_radius;
+  const float r0 = length(o);
+  const float mu = dot(o, d) / r0;
+  const float nu = dot(d, s);
+  const vec3 E = atmosphere.solar_irradiance.rgb;
+  MarchResult m;
+  m.radiance = vec3(0.0);
+  m.transmittance = vec3(1.0);
+  const float fn = float(steps);
+  for (int i = 0; i < steps; ++i) {
+    const float t = D * (float(i) + 0.5) * (float(i) + 0.5) / (fn * fn);
+    const float dt = D * (2.0 * float(i) + 1.0) / (fn * fn);
+    const float b = t * (2.0 * r0 * mu + t);
+    const float r = sqrt(max(r0 * r0 + b, 0.0));
+    const float h = (h0 * (r0 + R) + b) / (r + R);
+    const float mu_s = dot(o + t * d, s) / r;
+    vec3 sigma_t = vec3(0.0), single = vec3(0.0), sigma_s = vec3(0.0);
+    for (int k = 0; k < MAX_COMPONENTS; ++k) {
+      if (k < atmosphere.component_count) {
+        const MediumComponent c = atmosphere.components[k];
+        const float rho = componentDensity(c, h);
+        sigma_t += rho * (c.sigma_s.rgb + c.sigma_a.rgb);
+        sigma_s += rho * c.sigma_s.rgb;
+        single += rho * c.sigma_s.rgb * componentPhase(c, nu);
+      }
+    }
+    const vec3 source = E * (single * lookupSunTransmittance(r, mu_s) + sigma_s * lookupMultipleScattering(h, mu_s));
+    m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);
+    m.transmittance *= exp(-sigma_t * dt);
+  }
+  return m;
+}
+
+// Length of the view ray inside the atmosphere from a camera inside it, and whether it ends on
+// the ground.
+float viewRayLength(float r0, float h0, float mu, out bool hits_ground) {
+  const float t_ground = distanceToGround(r0, mu, h0, atmosphere.bottom_radius);
+  hits_ground = t_ground >= 0.0;
+  const float H_top = atmosphere.top_radius - atmosphere.bottom_radius;
+  return hits_ground ? t_ground : distanceToTopFromInside(r0, mu, h0 - H_top, atmosphere.top_radius);
+}

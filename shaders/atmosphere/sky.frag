@@ -1,0 +1,98 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// sky: the atmosphere as the camera sees it, in physical units. In-scattering from the sky-view
+// LUT (SKY_PER_PIXEL_MARCH 0) or from a per-pixel march fed by the transmittance and
+// multiple-scattering LUTs (1: cameras above the atmosphere, or as a quality level); plus the
+// Lambertian ground lit by the sun and the sky irradiance LUT, and the sun disc with limb
+// darkening (Hestroffer & Magnan 1998: I(mu)/I(1) = mu^a, a(lambda) = -0.023 + 0.292/lambda[um]),
+// normalised so the disc's irradiance is the atmosphere's solar irradiance.
+#ifndef SKY_PER_PIXEL_MARCH
+#define SKY_PER_PIXEL_MARCH 0
+#endif
+#include "../common/constants.glsl"
+#include "../common/bindings.glsl"
+#include "../common/ray_sphere.glsl"
+#include "../common/view.glsl"
+#include "atmosphere_params.glsl"
+#include "medium.glsl"
+#include "phase.glsl"
+#include "lut_mapping.glsl"
+#include "transmittance_lookup.glsl"
+#include "multiple_scattering_lookup.glsl"
+#include "scattering_march.glsl"
+#include "sky_view_lookup.glsl"
+
+layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
+layout(location = 0) uniform int march_steps;
+layout(location = 1) uniform int draw_sun_disc;
+layout(location = 0) out vec4 out_radiance;
+
+const vec3 LIMB_DARKENING_EXPONENT = vec3(-0.023) + 0.292 / vec3(0.680, 0.550, 0.440);
+
+vec3 skyIrradiance(float h, float mu_s) {
+  const vec2 uv = irradianceUvFromHMuS(atmosphere.bottom_radius, atmosphere.top_radius, h, mu_s,
+                                       vec2(textureSize(irradiance_lut, 0)));
+  return texture(irradiance_lut, uv).rgb;
+}
+
+// Radiance of the sun disc towards d (0 outside the disc), before atmospheric transmittance.
+vec3 sunDisc(vec3 d, vec3 s) {
+  const float alpha = atmosphere.sun_angular_radius;
+  const float cos_a = dot(d, s);
+  if (cos_a < cos(alpha)) return vec3(0.0);
+  // Angle from the disc centre by the stable form 2 asin(|d - s| / 2).
+  const float a = 2.0 * asin(min(0.5 * length(d - s), 1.0));
+  const float mu_limb = sqrt(max(1.0 - (a / alpha) * (a / alpha), 0.0));
+  const vec3 k = LIMB_DARKENING_EXPONENT;
+  // int_disc mu^k dOmega = pi alpha^2 * 2 / (k + 2) (small disc).
+  return atmosphere.solar_irradiance.rgb * (k + 2.0) / (2.0 * PI * alpha * alpha) * pow(vec3(mu_limb), k);
+}
+
+void main() {
+  const vec3 d = viewDirection(gl_FragCoord.xy);
+  const vec3 s = view.sun_direction.xyz;
+  const float R = atmosphere.bottom_radius, Rt = atmosphere.top_radius;
+  const float H_top = Rt - R;
+  float h0 = view.camera_altitude;
+  float r0 = R + h0;
+  vec3 o = vec3(0.0, 0.0, r0);
+  float mu = d.z;
+
+  bool in_atmosphere = true;
+  if (h0 > H_top) {
+    float t_in, t_out;
+    if (!enterAtmosphereFromAbove(r0, mu, h0 - H_top, Rt, t_in, t_out)) in_atmosphere = false;
+    else {
+      o += t_in * d;
+      r0 = Rt;
+      h0 = H_top;
+      mu = dot(o, d) / r0;
+    }
+  }
+
+  vec3 radiance = vec3(0.0);
+  vec3 transmittance = vec3(1.0);
+  bool hits_ground = false;
+  float D = 0.0;
+  if (in_atmosphere) {
+    D = viewRayLength(r0, h0, mu, hits_ground);
+#if SKY_PER_PIXEL_MARCH
+    const MarchResult m = marchScattering(o, h0, d, s, D, march_steps);
+    radiance = m.radiance;
+    transmittance = m.transmittance;
+#else
+    radiance = lookupSkyView(d);
+    transmittance = hits_ground ? lookupTransmittanceAlong(r0, mu, D, true) : lookupTransmittanceToTop(r0, mu);
+#endif
+  }
+  if (hits_ground) {
+    const vec3 n = normalize(o + D * d);
+    const float mu_g = dot(n, s);
+    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) +
+                   skyIrradiance(0.0, mu_g);
+    radiance += transmittance * atmosphere.ground_albedo.rgb / PI * E;
+  } else if (draw_sun_disc != 0) {
+    radiance += transmittance * sunDisc(d, s);
+  }
+  out_radiance = vec4(radiance, 1.0);
+}

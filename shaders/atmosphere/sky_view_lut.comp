@@ -1,0 +1,41 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// sky_view_lut (Hillaire 2020, section 5.3): in-scattered radiance towards the camera for every
+// view direction, at the camera's altitude and sun zenith; azimuth relative to the sun
+// (lut_mapping.glsl). Valid for cameras inside the atmosphere. rgb = radiance, W m^-2 sr^-1 nm^-1
+// (no sun disc, no ground reflection: the sky pass adds those).
+#include "../common/constants.glsl"
+#include "../common/bindings.glsl"
+#include "../common/ray_sphere.glsl"
+#include "../common/view.glsl"
+#include "atmosphere_params.glsl"
+#include "medium.glsl"
+#include "phase.glsl"
+#include "lut_mapping.glsl"
+#include "transmittance_lookup.glsl"
+#include "multiple_scattering_lookup.glsl"
+#include "scattering_march.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rgba32f) uniform writeonly image2D sky_view_lut;
+layout(location = 0) uniform int ray_steps;
+
+void main() {
+  const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  const ivec2 size = imageSize(sky_view_lut);
+  if (texel.x >= size.x || texel.y >= size.y) return;
+  const float Rg = atmosphere.bottom_radius;
+  const float h0 = view.camera_altitude;
+  const float r0 = Rg + h0;
+  const vec2 theta_phi = skyViewZenithAzimuthFromUv(Rg, r0, (vec2(texel) + 0.5) / vec2(size), vec2(size));
+  const float mu = cos(theta_phi.x);
+  const float sin_t = sin(theta_phi.x);
+  // Local frame with the sun in the x-z plane (azimuth 0).
+  const vec3 d = vec3(sin_t * cos(theta_phi.y), sin_t * sin(theta_phi.y), mu);
+  const float mu_s = view.sun_direction.z;
+  const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
+  bool hits_ground;
+  const float D = viewRayLength(r0, h0, mu, hits_ground);
+  const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, ray_steps);
+  imageStore(sky_view_lut, texel, vec4(m.radiance, 1.0));
+}
