@@ -39,6 +39,7 @@ const std::vector<FlagSpec> kFlags = {
     {"--frames", true, false, "render this many frames and report the median pass times [1, 1000]"},
     {"--rebuild-luts", false, false, "rebuild every LUT in each timed frame (to time the LUT passes)"},
     {"--method", true, false, "sky method: lut|per_pixel|brute_force (default lut)"},
+    {"--multiple-scattering", true, false, "LUT pipeline's model: hillaire|directional (default directional)"},
     {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
     {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
     {"--plan", false, false, "print the frame plan and exit without rendering"},
@@ -82,6 +83,14 @@ sky::Scene sceneFromArgs(const sky::cli::Args& args) {
   if (args.has("--primary-steps")) s.sky_march.primary_steps = args.integer("--primary-steps", 1, 1024);
   if (args.has("--light-steps")) s.sky_march.light_steps = args.integer("--light-steps", 1, 256);
   if (args.has("--ev100")) s.exposure.ev100 = args.number("--ev100", -10, 30);
+  if (args.has("--multiple-scattering")) {
+    try {
+      s.sky.multiple_scattering = sky::parseMultipleScattering(args.str("--multiple-scattering"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--multiple-scattering must be hillaire|directional (got '" +
+                       args.str("--multiple-scattering") + "')");
+    }
+  }
   if (args.has("--method")) {
     try {
       s.sky.method = sky::parseSkyMethod(args.str("--method"));

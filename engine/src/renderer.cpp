@@ -82,7 +82,8 @@ struct Renderer::Impl {
   gl::Buffer atmosphere_block = gl::createBuffer();
   gl::Buffer view_block = gl::createBuffer();
   gl::Buffer post_block = gl::createBuffer();
-  LutTexture transmittance_lut, multiple_scattering_lut, irradiance_lut, sky_view_lut;
+  LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
+  MultipleScatteringLuts multiple_scattering;
   Scene scene;
   OutputRequest output;
   FramePlan plan;
@@ -94,7 +95,10 @@ struct Renderer::Impl {
 
   std::string atmosphereLutsKey() const {
     const AtmosphereQuality& q = scene.sky.quality;
-    return loaded_atmosphere + "|" + std::to_string(q.transmittance_width) + "x" + std::to_string(q.transmittance_height) +
+    return loaded_atmosphere + "|" + multipleScatteringName(scene.sky.multiple_scattering) + "|" +
+           std::to_string(q.multiple_scattering_orders) + "/" + std::to_string(q.multiple_scattering_higher_steps) +
+           "/" + std::to_string(q.multiple_scattering_higher_sqrt_directions) + "|" +
+           std::to_string(q.transmittance_width) + "x" + std::to_string(q.transmittance_height) +
            "/" + std::to_string(q.transmittance_segments) + "|" + std::to_string(q.multiple_scattering_size) + "/" +
            std::to_string(q.multiple_scattering_steps) + "/" + std::to_string(q.multiple_scattering_sqrt_directions) +
            "|" + std::to_string(q.irradiance_width) + "x" + std::to_string(q.irradiance_height) + "/" +
@@ -112,7 +116,7 @@ struct Renderer::Impl {
   }
   void bindLuts() const {
     glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
-    glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering_lut.id());
+    glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering.total.id());
     glBindTextureUnit(binding::kUnitIrradiance, irradiance_lut.id());
     glBindTextureUnit(binding::kUnitSkyView, sky_view_lut.id());
   }
@@ -198,12 +202,13 @@ std::vector<PassTime> Renderer::renderFrame() {
     else if (pass.name == "transmittance_lut") {
       runTransmittanceLut(m.shaders, {q.transmittance_width, q.transmittance_height, q.transmittance_segments},
                           m.transmittance_lut);
-    } else if (pass.name == "multiple_scattering_lut") runMultipleScatteringLut(m.shaders, q, m.multiple_scattering_lut);
-    else if (pass.name == "irradiance_lut") {
-      runIrradianceLut(m.shaders, q, m.irradiance_lut);
+    } else if (pass.name == "multiple_scattering_lut") {
+      runMultipleScatteringLut(m.shaders, q, pass.defines, m.multiple_scattering);
+    } else if (pass.name == "irradiance_lut") {
+      runIrradianceLut(m.shaders, q, pass.defines, m.irradiance_lut);
       m.atmosphere_luts_key = m.atmosphereLutsKey();
     } else if (pass.name == "sky_view_lut") {
-      runSkyViewLut(m.shaders, q, m.sky_view_lut);
+      runSkyViewLut(m.shaders, q, pass.defines, m.sky_view_lut);
       m.sky_view_key = m.skyViewKey();
     } else if (pass.name == "sky") runSkyPass(ctx, pass);
     else if (pass.name == "tonemap") runTonemap(ctx, pass);
@@ -238,7 +243,7 @@ void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const
 std::vector<std::string> Renderer::allocatedTextures() const {
   std::vector<std::string> names = impl_->targets.names();
   const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering_lut},
+      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
       {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
   for (const auto& [name, lut] : luts) {
     if (*lut) names.push_back(name);
@@ -248,7 +253,7 @@ std::vector<std::string> Renderer::allocatedTextures() const {
 
 GLuint Renderer::lutTexture(const std::string& name) const {
   const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering_lut},
+      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
       {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
   for (const auto& [n, lut] : luts) {
     if (name == n) return lut->id();

@@ -18,6 +18,7 @@ struct MediumComponent {
   vec4 phase;            // x: g, y: g_back, z: forward weight
   ivec4 kind;            // x: profile kind, y: phase kind, z: layer count
   vec4 profile;          // x: scale height (m) for PROFILE_EXPONENTIAL
+  vec4 phase_moments;    // lambda_l = 2 pi int p(t) P_l(t) dt, l = 0..3 (Funk-Hecke factors)
 };
 
 layout(std140, binding = 0) uniform AtmosphereBlock {

@@ -1,9 +1,33 @@
-// Lookup of the multiple-scattering LUT: Psi(h, mu_s) per unit solar irradiance.
-// Needs bindings.glsl, atmosphere_params.glsl, lut_mapping.glsl.
-layout(binding = UNIT_MULTIPLE_SCATTERING) uniform sampler2D multiple_scattering_lut;
+// The multiple-scattering source (orders >= 2) at a point of a view ray, per unit solar
+// irradiance, from the multiple-scattering LUT of the planned model:
+//   SKY_MS_DIRECTIONAL 0: Hillaire 2020, isotropic: sigma_s(x) Psi(h, mu_s)
+//   SKY_MS_DIRECTIONAL 1: directional_ms_lut.comp: the SH of the radiance of all orders >= 1
+//                         arriving at the point, scattered towards the viewer by Funk-Hecke.
+// Needs bindings.glsl, atmosphere_params.glsl, medium.glsl, lut_mapping.glsl, sh_basis.glsl,
+// sh_source.glsl.
+#ifndef SKY_MS_DIRECTIONAL
+#define SKY_MS_DIRECTIONAL 0
+#endif
 
-vec3 lookupMultipleScattering(float h, float mu_s) {
+#if SKY_MS_DIRECTIONAL
+layout(binding = UNIT_MULTIPLE_SCATTERING) uniform sampler2DArray multiple_scattering_lut;
+#else
+layout(binding = UNIT_MULTIPLE_SCATTERING) uniform sampler2D multiple_scattering_lut;
+#endif
+
+// p: planet-centred point at radius r, altitude h; d: the viewer's look direction; s: sun.
+vec3 multipleScatteringSource(vec3 p, float r, float h, float mu_s, vec3 d, vec3 s) {
   const vec2 uv = multipleScatteringUvFromHMuS(atmosphere.bottom_radius, atmosphere.top_radius, h, mu_s,
-                                               vec2(textureSize(multiple_scattering_lut, 0)));
-  return texture(multiple_scattering_lut, uv).rgb;
+                                               vec2(textureSize(multiple_scattering_lut, 0).xy));
+#if SKY_MS_DIRECTIONAL
+  return shSource(multiple_scattering_lut, uv, h, shCoordinates(p, r, mu_s, d, s));
+#else
+  vec3 sigma_s = vec3(0.0);
+  for (int i = 0; i < MAX_COMPONENTS; ++i) {
+    if (i < atmosphere.component_count) {
+      sigma_s += componentDensity(atmosphere.components[i], h) * atmosphere.components[i].sigma_s.rgb;
+    }
+  }
+  return sigma_s * texture(multiple_scattering_lut, uv).rgb;
+#endif
 }

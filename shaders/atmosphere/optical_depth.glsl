@@ -3,10 +3,8 @@
 // layer profiles (the ozone tent's 10/25/40 km), so every piece has a smooth integrand, and each
 // piece into `segments` equal parts with 8 nodes. 8-point Gauss-Legendre on exp(-x) over 6 scale
 // heights errs by < 1e-9 relative.
-// Needs atmosphere_params.glsl, medium.glsl.
+// Needs atmosphere_params.glsl, medium.glsl, common/gauss_legendre.glsl.
 
-const float GL8_NODE[4] = float[4](0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363);
-const float GL8_WEIGHT[4] = float[4](0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763);
 
 // Altitude at distance t along the ray (r0, h0, mu); no planet-scale cancellation:
 // r(t)^2 - R^2 = h0 (r0 + R) + t (2 r0 mu + t).

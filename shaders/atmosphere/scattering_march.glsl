@@ -1,7 +1,7 @@
 // In-scattering along a view ray, fed by the LUTs: single scattering with the true phase
 // functions and the sun's transmittance from the transmittance LUT, plus the multiple-scattering
-// source sigma_s Psi(h, mu_s) (isotropic) from the multiple-scattering LUT:
-//   L = int_0^D T(0,t) E [ sum_i rho_i sigma_s,i p_i(nu) T_sun(t) + sigma_s(t) Psi(h_t, mu_s,t) ] dt
+// source J_ms of the planned model (multiple_scattering_lookup.glsl):
+//   L = int_0^D T(0,t) E [ sum_i rho_i sigma_s,i p_i(nu) T_sun(t) + J_ms(t, d) ] dt
 // Steps t_i = D ((i + 0.5)/N)^2 (dense near the camera), each integrated with the
 // energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t.
 // Needs constants, ray_sphere, atmosphere_params, medium, phase, lut_mapping,
@@ -38,17 +38,17 @@ MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps
     const float r = sqrt(max(r0 * r0 + b, 0.0));
     const float h = (h0 * (r0 + R) + b) / (r + R);
     const float mu_s = dot(o + t * d, s) / r;
-    vec3 sigma_t = vec3(0.0), single = vec3(0.0), sigma_s = vec3(0.0);
+    vec3 sigma_t = vec3(0.0), single = vec3(0.0);
     for (int k = 0; k < MAX_COMPONENTS; ++k) {
       if (k < atmosphere.component_count) {
         const MediumComponent c = atmosphere.components[k];
         const float rho = componentDensity(c, h);
         sigma_t += rho * (c.sigma_s.rgb + c.sigma_a.rgb);
-        sigma_s += rho * c.sigma_s.rgb;
         single += rho * c.sigma_s.rgb * componentPhase(c, nu);
       }
     }
-    const vec3 source = E * (single * lookupSunTransmittance(r, mu_s) + sigma_s * lookupMultipleScattering(h, mu_s));
+    const vec3 source = E * (single * lookupSunTransmittance(r, mu_s) +
+                             multipleScatteringSource(o + t * d, r, h, mu_s, d, s));
     m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);
     m.transmittance *= exp(-sigma_t * dt);
   }

@@ -17,6 +17,8 @@
 #include "medium.glsl"
 #include "phase.glsl"
 #include "lut_mapping.glsl"
+#include "sh_basis.glsl"
+#include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"

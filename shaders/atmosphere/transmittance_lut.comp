@@ -4,6 +4,7 @@
 // in Bruneton's (r, mu) mapping (lut_mapping.glsl) with texel centres at the domain ends.
 // RGBA32F: rgb = transmittance at (680, 550, 440) nm, a = unused (1).
 #include "../common/constants.glsl"
+#include "../common/gauss_legendre.glsl"
 #include "atmosphere_params.glsl"
 #include "medium.glsl"
 #include "optical_depth.glsl"

@@ -43,8 +43,13 @@ struct AtmosphereQuality {
   int transmittance_width = 256, transmittance_height = 64;  // [4, 4096]
   int transmittance_segments = 4;                             // Gauss-Legendre segments [1, 64]
   int multiple_scattering_size = 32;                          // square [4, 256]
-  int multiple_scattering_steps = 20;                         // [1, 256]
-  int multiple_scattering_sqrt_directions = 8;                // [2, 64]
+  // Hillaire: steps per ray and sqrt of the direction count. Directional, order 1: steps per ray
+  // and azimuth samples (x 16 Gauss-Legendre cosines split at the horizon).
+  int multiple_scattering_steps = 24;                         // [1, 256]
+  int multiple_scattering_sqrt_directions = 6;                // [2, 64]
+  int multiple_scattering_orders = 3;                         // directional: explicit orders [1, 16]
+  int multiple_scattering_higher_steps = 16;                  // directional, orders >= 2 [1, 256]
+  int multiple_scattering_higher_sqrt_directions = 4;         // directional, orders >= 2: azimuths [2, 64]
   int irradiance_width = 64, irradiance_height = 16;          // [4, 1024]
   int irradiance_steps = 16;                                  // [1, 256]
   int irradiance_sqrt_directions = 8;                         // [2, 64]
@@ -54,8 +59,15 @@ struct AtmosphereQuality {
   bool operator==(const AtmosphereQuality&) const = default;
 };
 
+// Multiple scattering (orders >= 2) of the LUT pipeline.
+//  hillaire:    Hillaire 2020: isotropic second order, geometric series for the rest.
+//  directional: the second order from the SH (degree <= 3) of the order-1 radiance with the true
+//               phase functions (Funk-Hecke), Hillaire's series from the third order on.
+enum class MultipleScatteringModel { Hillaire, Directional };
+
 struct SkyDesc {
   SkyMethod method = SkyMethod::Lut;
+  MultipleScatteringModel multiple_scattering = MultipleScatteringModel::Directional;
   bool sun_disc = true;
   AtmosphereQuality quality;
 };
@@ -80,6 +92,8 @@ Scene loadSceneFile(const std::string& path);
 std::string projectionName(Projection p);
 std::string skyMethodName(SkyMethod m);
 SkyMethod parseSkyMethod(const std::string& name);  // lut|per_pixel|brute_force
+std::string multipleScatteringName(MultipleScatteringModel m);
+MultipleScatteringModel parseMultipleScattering(const std::string& name);  // hillaire|directional
 Projection parseProjection(const std::string& name);  // perspective|equirect
 
 }  // namespace sky

@@ -1,10 +1,13 @@
 #include "atmosphere/atmosphere_params.h"
 
 #include <algorithm>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "reference/atmosphere_file.h"
+#include "reference/gauss_legendre.h"
+#include "reference/phase.h"
 
 namespace sky {
 namespace {
@@ -34,6 +37,19 @@ int phaseKind(const ref::PhaseFunction& p, const std::string& where) {
                               "cornette-shanks and two-lobe-hg");
 }
 
+// lambda_l = 2 pi int_{-1}^{1} p(t) P_l(t) dt by 512-node Gauss-Legendre: the factor by which
+// convolving with the phase scales a spherical harmonic of degree l (Funk-Hecke).
+double phaseLegendreMoment(const ref::PhaseFunction& p, int l) {
+  static const ref::GaussLegendreRule rule = ref::gaussLegendre(512);
+  double sum = 0;
+  for (size_t i = 0; i < rule.x.size(); ++i) {
+    const double t = rule.x[i];
+    const double P = l == 0 ? 1.0 : l == 1 ? t : l == 2 ? 0.5 * (3 * t * t - 1) : 0.5 * (5 * t * t * t - 3 * t);
+    sum += rule.w[i] * ref::evalPhase(p, t) * P;
+  }
+  return 2.0 * std::numbers::pi * sum;
+}
+
 }  // namespace
 
 GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
@@ -61,6 +77,7 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
     o.phase[1] = static_cast<float>(c.phase.g_back);
     o.phase[2] = static_cast<float>(c.phase.weight);
     o.kind[1] = phaseKind(c.phase, where);
+    for (int l = 0; l < 4; ++l) o.phase_moments[l] = static_cast<float>(phaseLegendreMoment(c.phase, l));
     using PK = ref::DensityProfile::Kind;
     switch (c.density.kind) {
       case PK::Constant: o.kind[0] = kProfileConstant; break;

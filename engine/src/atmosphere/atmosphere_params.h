@@ -19,6 +19,7 @@ struct alignas(16) GpuMediumComponent {
   float phase[4];  // g, g_back, forward weight
   int kind[4];     // profile kind, phase kind, layer count
   float profile[4];  // scale height
+  float phase_moments[4];  // Legendre moments lambda_l of the phase function, l = 0..3
 };
 
 struct alignas(16) GpuAtmosphere {
@@ -31,8 +32,8 @@ struct alignas(16) GpuAtmosphere {
   int pad[3];
   GpuMediumComponent components[4];
 };
-static_assert(sizeof(GpuMediumComponent) == 112);
-static_assert(sizeof(GpuAtmosphere) == 96 + 4 * 112);
+static_assert(sizeof(GpuMediumComponent) == 128);
+static_assert(sizeof(GpuAtmosphere) == 96 + 4 * 128);
 
 // Throws std::invalid_argument when the atmosphere cannot be represented on the GPU (more than
 // 4 components, a 3D grid profile, more than 4 layer breakpoints, a phase kind the shader lacks),

@@ -7,5 +7,6 @@
 #include "sky/scene.h"
 
 namespace sky {
-void runIrradianceLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, LutTexture& lut);
+void runIrradianceLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
+                      LutTexture& lut);
 }  // namespace sky

@@ -2,22 +2,24 @@
 
 namespace sky {
 
-void LutTexture::ensure(int width, int height, bool repeat_u) {
-  if (texture_ && width == width_ && height == height_ && repeat_u == repeat_u_) return;
-  texture_ = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(texture_.id(), 1, GL_RGBA32F, width, height);
+void LutTexture::ensure(int width, int height, bool repeat_u, int layers) {
+  if (texture_ && width == width_ && height == height_ && repeat_u == repeat_u_ && layers == layers_) return;
+  texture_ = gl::createTexture(layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
+  if (layers > 1) glTextureStorage3D(texture_.id(), 1, GL_RGBA32F, width, height, layers);
+  else glTextureStorage2D(texture_.id(), 1, GL_RGBA32F, width, height);
   glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_S, repeat_u ? GL_REPEAT : GL_CLAMP_TO_EDGE);
   glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   width_ = width;
   height_ = height;
+  layers_ = layers;
   repeat_u_ = repeat_u;
 }
 
 void LutTexture::dispatch(GLuint program) const {
   glUseProgram(program);
-  glBindImageTexture(0, texture_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(0, texture_.id(), 0, layers_ > 1 ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glDispatchCompute(static_cast<GLuint>((width_ + 7) / 8), static_cast<GLuint>((height_ + 7) / 8), 1);
   // Later passes sample it, or read it back.
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

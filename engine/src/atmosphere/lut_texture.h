@@ -1,6 +1,6 @@
 #pragma once
-// A 2D RGBA32F LUT texture that a compute pass writes through image unit 0 and later passes
-// sample with linear filtering (texel centres at the mapping's domain ends).
+// A 2D (or 2D-array, layers > 1) RGBA32F LUT texture that a compute pass writes through image
+// unit 0 and later passes sample with linear filtering (texel centres at the mapping's ends).
 #include "gl/handles.h"
 
 namespace sky {
@@ -8,17 +8,18 @@ namespace sky {
 class LutTexture {
  public:
   // (Re)allocates when the size changed; `repeat_u` makes u wrap (the sky-view azimuth).
-  void ensure(int width, int height, bool repeat_u = false);
+  void ensure(int width, int height, bool repeat_u = false, int layers = 1);
   // Binds the texture as image 0 and dispatches `program` over it in 8x8 groups.
   void dispatch(GLuint program) const;
   GLuint id() const { return texture_.id(); }
   int width() const { return width_; }
   int height() const { return height_; }
+  int layers() const { return layers_; }
   explicit operator bool() const { return static_cast<bool>(texture_); }
 
  private:
   gl::Texture texture_;
-  int width_ = 0, height_ = 0;
+  int width_ = 0, height_ = 0, layers_ = 1;
   bool repeat_u_ = false;
 };
 

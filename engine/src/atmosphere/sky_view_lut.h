@@ -6,5 +6,6 @@
 #include "sky/scene.h"
 
 namespace sky {
-void runSkyViewLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, LutTexture& lut);
+void runSkyViewLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
+                   LutTexture& lut);
 }  // namespace sky

@@ -40,22 +40,34 @@ void planBruteForce(const Scene& scene, FramePlan& plan) {
 
 void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   const AtmosphereQuality& q = scene.sky.quality;
+  const std::pair<std::string, std::string> ms_define{
+      "SKY_MS_DIRECTIONAL", scene.sky.multiple_scattering == MultipleScatteringModel::Directional ? "1" : "0"};
+  const std::string ms_name = multipleScatteringName(scene.sky.multiple_scattering);
   if (!cache.atmosphere_luts_valid) {
     const std::string why = "atmosphere or its LUT quality changed since the last build";
     // Each smooth piece of a ray (<= 2 halves x (8 kinks + 1)) takes segments x 8 nodes.
     plan.passes.push_back({"transmittance_lut", "compute", {"atmosphere/transmittance_lut.comp"}, {}, why,
                            18LL * q.transmittance_segments * 8, 18LL * q.transmittance_segments});
     const long long ms_dirs = 1LL * q.multiple_scattering_sqrt_directions * q.multiple_scattering_sqrt_directions;
-    plan.passes.push_back({"multiple_scattering_lut", "compute", {"atmosphere/multiple_scattering_lut.comp"}, {}, why,
-                           ms_dirs * q.multiple_scattering_steps, ms_dirs * (q.multiple_scattering_steps + 1)});
+    const long long ms_higher = 1LL * q.multiple_scattering_higher_sqrt_directions *
+                                q.multiple_scattering_higher_sqrt_directions * q.multiple_scattering_higher_steps;
+    const bool directional = scene.sky.multiple_scattering == MultipleScatteringModel::Directional;
+    plan.passes.push_back({"multiple_scattering_lut", "compute",
+                           {ms_name == "directional" ? "atmosphere/directional_ms_lut.comp"
+                                                     : "atmosphere/multiple_scattering_lut.comp"},
+                           {ms_define}, why + " (" + ms_name + " model" +
+                               (directional ? ", " + std::to_string(q.multiple_scattering_orders) + " orders)" : ")"),
+                           ms_dirs * q.multiple_scattering_steps +
+                               (directional ? (q.multiple_scattering_orders - 1) * ms_higher : 0),
+                           ms_dirs * (q.multiple_scattering_steps + 1)});
     const long long irr_dirs = 1LL * q.irradiance_sqrt_directions * q.irradiance_sqrt_directions;
-    plan.passes.push_back({"irradiance_lut", "compute", {"atmosphere/irradiance_lut.comp"}, {}, why,
+    plan.passes.push_back({"irradiance_lut", "compute", {"atmosphere/irradiance_lut.comp"}, {ms_define}, why,
                            irr_dirs * q.irradiance_steps, irr_dirs * (q.irradiance_steps + 1)});
   }
   const bool camera_inside = scene.camera.altitude_m < cache.atmosphere_top_altitude_m;
   const bool use_sky_view = scene.sky.method == SkyMethod::Lut && camera_inside;
   if (use_sky_view && !cache.sky_view_valid) {
-    plan.passes.push_back({"sky_view_lut", "compute", {"atmosphere/sky_view_lut.comp"}, {},
+    plan.passes.push_back({"sky_view_lut", "compute", {"atmosphere/sky_view_lut.comp"}, {ms_define},
                            "camera altitude, sun zenith or the atmosphere changed",
                            q.sky_view_steps, q.sky_view_steps});
   }
@@ -67,7 +79,7 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   plan.passes.push_back(
       {"sky", "fragment", {"common/fullscreen.vert", "atmosphere/sky.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
-        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}},
+        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define},
        reason, per_pixel, per_pixel});
 }
 

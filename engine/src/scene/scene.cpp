@@ -71,6 +71,16 @@ SkyMethod parseSkyMethod(const std::string& name) {
   throw std::invalid_argument("sky.method must be lut|per_pixel|brute_force (got '" + name + "')");
 }
 
+std::string multipleScatteringName(MultipleScatteringModel m) {
+  return m == MultipleScatteringModel::Hillaire ? "hillaire" : "directional";
+}
+
+MultipleScatteringModel parseMultipleScattering(const std::string& name) {
+  if (name == "hillaire") return MultipleScatteringModel::Hillaire;
+  if (name == "directional") return MultipleScatteringModel::Directional;
+  throw std::invalid_argument("sky.multiple_scattering must be hillaire|directional (got '" + name + "')");
+}
+
 void validateScene(const Scene& s) {
   const AtmosphereQuality& q = s.sky.quality;
   checkRange("sky.quality.transmittance_width", q.transmittance_width, 4, 4096);
@@ -79,6 +89,9 @@ void validateScene(const Scene& s) {
   checkRange("sky.quality.multiple_scattering_size", q.multiple_scattering_size, 4, 256);
   checkRange("sky.quality.multiple_scattering_steps", q.multiple_scattering_steps, 1, 256);
   checkRange("sky.quality.multiple_scattering_sqrt_directions", q.multiple_scattering_sqrt_directions, 2, 64);
+  checkRange("sky.quality.multiple_scattering_orders", q.multiple_scattering_orders, 1, 16);
+  checkRange("sky.quality.multiple_scattering_higher_steps", q.multiple_scattering_higher_steps, 1, 256);
+  checkRange("sky.quality.multiple_scattering_higher_sqrt_directions", q.multiple_scattering_higher_sqrt_directions, 2, 64);
   checkRange("sky.quality.irradiance_width", q.irradiance_width, 4, 1024);
   checkRange("sky.quality.irradiance_height", q.irradiance_height, 4, 1024);
   checkRange("sky.quality.irradiance_steps", q.irradiance_steps, 1, 256);
@@ -139,7 +152,10 @@ Scene loadSceneFile(const std::string& path) {
   }
   if (j.contains("sky")) {
     const auto& a = j["sky"];
-    rejectUnknown(a, {"method", "sun_disc", "quality"}, "sky");
+    rejectUnknown(a, {"method", "multiple_scattering", "sun_disc", "quality"}, "sky");
+    std::string ms = multipleScatteringName(s.sky.multiple_scattering);
+    read(a, "multiple_scattering", ms, "sky");
+    s.sky.multiple_scattering = parseMultipleScattering(ms);
     std::string method = skyMethodName(s.sky.method);
     read(a, "method", method, "sky");
     s.sky.method = parseSkyMethod(method);
@@ -153,6 +169,9 @@ Scene loadSceneFile(const std::string& path) {
           {"multiple_scattering_size", &o.multiple_scattering_size},
           {"multiple_scattering_steps", &o.multiple_scattering_steps},
           {"multiple_scattering_sqrt_directions", &o.multiple_scattering_sqrt_directions},
+          {"multiple_scattering_orders", &o.multiple_scattering_orders},
+          {"multiple_scattering_higher_steps", &o.multiple_scattering_higher_steps},
+          {"multiple_scattering_higher_sqrt_directions", &o.multiple_scattering_higher_sqrt_directions},
           {"irradiance_width", &o.irradiance_width}, {"irradiance_height", &o.irradiance_height},
           {"irradiance_steps", &o.irradiance_steps}, {"irradiance_sqrt_directions", &o.irradiance_sqrt_directions},
           {"sky_view_width", &o.sky_view_width}, {"sky_view_height", &o.sky_view_height},

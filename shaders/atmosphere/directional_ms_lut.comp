@@ -1,0 +1,127 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// directional_ms_lut: multiple scattering by successive orders on a compressed grid. In a
+// spherically symmetric atmosphere the radiance arriving at a point depends on its altitude h, the
+// sun's mu_s and the direction in the local frame; this LUT keeps, per (h, mu_s) texel, that
+// direction dependence as the 10 azimuth-even real SH of degree <= 3 (sh_basis.glsl), for unit
+// solar irradiance. One dispatch per order n (uniform `order`):
+//   n = 1: L1(w) = int_0^d T sum_i rho_i sigma_s,i p_i(w . s) T_sun dt + T (albedo/pi) mu_g T_sun(ground)
+//   n > 1: L_n(w) = int_0^d T J_n(x_t, w) dt + T (albedo/pi) E_{n-1}(ground),
+//          J_n from the SH of L_{n-1} at x_t by Funk-Hecke, E_{n-1} from it by the clamped cosine
+//          (sh_source.glsl);
+// each L_n projected on the SH (c_k = int L_n Y_k dw) into `order_out`, and accumulated into
+// `total`: sum_{n < N} c^n + c^N / (1 - q), q = c^N_0 / c^{N-1}_0 per channel, the tail of orders
+// above N taken as geometric with the last measured ratio (clamped to q <= 0.95: bounded where a
+// dense medium drives q towards 1). A viewer's multiple-scattering source is then
+// J_{>=2}(d) = Funk-Hecke of `total` (orders 2 .. infinity of the source).
+#include "../common/constants.glsl"
+#include "../common/gauss_legendre.glsl"
+#include "../common/bindings.glsl"
+#include "../common/ray_sphere.glsl"
+#include "atmosphere_params.glsl"
+#include "medium.glsl"
+#include "phase.glsl"
+#include "lut_mapping.glsl"
+#include "sh_basis.glsl"
+#include "sh_source.glsl"
+#include "transmittance_lookup.glsl"
+
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rgba32f) uniform image2DArray total;
+layout(binding = 1, rgba32f) uniform writeonly image2DArray order_out;
+layout(binding = UNIT_PREVIOUS_ORDER) uniform sampler2DArray previous_order;
+layout(location = 0) uniform int ray_steps;
+layout(location = 1) uniform int sqrt_directions;
+layout(location = 2) uniform int order;
+layout(location = 3) uniform int last_order;
+
+const float MAX_RATIO = 0.95;
+
+void main() {
+  const ivec3 size = imageSize(total);
+  const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  if (texel.x >= size.x || texel.y >= size.y) return;
+  const float Rg = atmosphere.bottom_radius, Rt = atmosphere.top_radius;
+  const vec2 lut_size = vec2(size.xy);
+  const vec2 uv_here = (vec2(texel) + 0.5) / lut_size;
+  const vec2 h_mu_s = multipleScatteringHMuSFromUv(Rg, Rt, uv_here, lut_size);
+  const float h = h_mu_s.x, mu_s = h_mu_s.y;
+  const float r0 = Rg + h;
+  const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
+  const vec3 o = vec3(0.0, 0.0, r0);
+  const float H_top = Rt - Rg;
+
+  // Directions: cos(theta) by 8-point Gauss-Legendre on each side of the horizon's cosine (the
+  // field jumps there, from sky to ground), phi uniform on [0, pi] (the field is even in phi, so
+  // the half circle counts twice). `sqrt_directions` is the number of phi samples.
+  vec3 c[10];
+  for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
+  const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
+  const int n_phi = sqrt_directions;
+  for (int i = 0; i < 16 * n_phi; ++i) {
+    const int node = i / n_phi;        // 0..15: 8 below the horizon, then 8 above
+    const int side = node / 8;
+    const int gl = node % 8;
+    const float lo = side == 0 ? -1.0 : mu_h, hi = side == 0 ? mu_h : 1.0;
+    const float xg = gl < 4 ? -GL8_NODE[3 - gl] : GL8_NODE[gl - 4];
+    const float wg = gl < 4 ? GL8_WEIGHT[3 - gl] : GL8_WEIGHT[gl - 4];
+    const float cos_t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * xg;
+    const float phi = PI * (float(i % n_phi) + 0.5) / float(n_phi);
+    const float dir_weight = 0.5 * (hi - lo) * wg * 2.0 * PI / float(n_phi);
+    const float sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
+    const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), cos_t);
+    const float nu = dot(d, s);
+    const float t_ground = distanceToGround(r0, cos_t, h, Rg);
+    const bool hits_ground = t_ground >= 0.0;
+    const float D = hits_ground ? t_ground : distanceToTopFromInside(r0, cos_t, h - H_top, Rt);
+    vec3 T = vec3(1.0), L = vec3(0.0);
+    const float dt = D / float(ray_steps);
+    for (int k = 0; k < ray_steps; ++k) {
+      const vec3 p = o + (float(k) + 0.5) * dt * d;
+      const float r = length(p);
+      const float hp = r - Rg;
+      const float mu_sp = dot(p, s) / r;
+      vec3 sigma_t = vec3(0.0), single = vec3(0.0);
+      for (int j = 0; j < MAX_COMPONENTS; ++j) {
+        if (j < atmosphere.component_count) {
+          const MediumComponent m = atmosphere.components[j];
+          const float rho = componentDensity(m, hp);
+          sigma_t += rho * (m.sigma_s.rgb + m.sigma_a.rgb);
+          single += rho * m.sigma_s.rgb * componentPhase(m, nu);
+        }
+      }
+      vec3 source;
+      if (order == 1) {
+        source = single * lookupSunTransmittance(r, mu_sp);
+      } else {
+        const vec2 uv = multipleScatteringUvFromHMuS(Rg, Rt, hp, mu_sp, lut_size);
+        source = shSource(previous_order, uv, hp, shCoordinates(p, r, mu_sp, d, s));
+      }
+      const vec3 step_T = exp(-sigma_t * dt);
+      L += T * source * (1.0 - step_T) / max(sigma_t, vec3(1e-30));
+      T *= step_T;
+    }
+    if (hits_ground) {
+      const vec3 p = o + D * d;
+      const float mu_g = dot(normalize(p), s);
+      const vec3 E = order == 1 ? max(mu_g, 0.0) * lookupSunTransmittance(Rg, mu_g)
+                                : shIrradianceUp(previous_order, multipleScatteringUvFromHMuS(Rg, Rt, 0.0, mu_g, lut_size));
+      L += T * atmosphere.ground_albedo.rgb / PI * E;
+    }
+    for (int k = 0; k < 10; ++k) c[k] += dir_weight * L * shBasis(k, d.z, d.x, sin_t * sin_t);
+  }
+
+  // Accumulate; the last explicit order also stands for the geometric tail above it.
+  vec3 tail = vec3(1.0);
+  if (order == last_order && order > 1) {
+    const vec3 prev0 = texture(previous_order, vec3(uv_here, 0.0)).rgb;
+    const vec3 q = clamp(c[0] / max(prev0, vec3(1e-30)), vec3(0.0), vec3(MAX_RATIO));
+    tail = 1.0 / (1.0 - q);
+  }
+  for (int k = 0; k < 10; ++k) {
+    const vec3 before = order == 1 ? vec3(0.0) : imageLoad(total, ivec3(texel, k)).rgb;
+    imageStore(total, ivec3(texel, k), vec4(before + c[k] * tail, 1.0));
+    imageStore(order_out, ivec3(texel, k), vec4(c[k], 1.0));
+  }
+}
