@@ -9,11 +9,9 @@
 //   n > 1: L_n(w) = int_0^d T J_n(x_t, w) dt + T (albedo/pi) E_{n-1}(ground),
 //          J_n from the SH of L_{n-1} at x_t by Funk-Hecke, E_{n-1} from it by the clamped cosine
 //          (sh_source.glsl);
-// each L_n projected on the SH (c_k = int L_n Y_k dw) into `order_out`, and accumulated into
-// `total`: sum_{n < N} c^n + c^N / (1 - q), q = c^N_0 / c^{N-1}_0 per channel, the tail of orders
-// above N taken as geometric with the last measured ratio (clamped to q <= 0.95: bounded where a
-// dense medium drives q towards 1). A viewer's multiple-scattering source is then
-// J_{>=2}(d) = Funk-Hecke of `total` (orders 2 .. infinity of the source).
+// each L_n projected on the SH (c_k = int L_n Y_k dw) into `order_out`, and added to `total`.
+// directional_ms_tail.comp then adds the orders above the last explicit one as a geometric tail.
+// A viewer's multiple-scattering source is J_{>=2}(d) = Funk-Hecke of `total`.
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
 #include "../common/bindings.glsl"
@@ -34,9 +32,6 @@ layout(binding = UNIT_PREVIOUS_ORDER) uniform sampler2DArray previous_order;
 layout(location = 0) uniform int ray_steps;
 layout(location = 1) uniform int sqrt_directions;
 layout(location = 2) uniform int order;
-layout(location = 3) uniform int last_order;
-
-const float MAX_RATIO = 0.95;
 
 void main() {
   const ivec3 size = imageSize(total);
@@ -53,8 +48,8 @@ void main() {
   const float H_top = Rt - Rg;
 
   // Directions: cos(theta) by 8-point Gauss-Legendre on each side of the horizon's cosine (the
-  // field jumps there, from sky to ground), phi uniform on [0, pi] (the field is even in phi, so
-  // the half circle counts twice). `sqrt_directions` is the number of phi samples.
+  // field jumps there, from sky to ground), phi on [0, pi] (the field is even in phi, so the half
+  // circle counts twice). `sqrt_directions` is the number of phi samples.
   vec3 c[10];
   for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
   const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
@@ -112,16 +107,9 @@ void main() {
     for (int k = 0; k < 10; ++k) c[k] += dir_weight * L * shBasis(k, d.z, d.x, sin_t * sin_t);
   }
 
-  // Accumulate; the last explicit order also stands for the geometric tail above it.
-  vec3 tail = vec3(1.0);
-  if (order == last_order && order > 1) {
-    const vec3 prev0 = texture(previous_order, vec3(uv_here, 0.0)).rgb;
-    const vec3 q = clamp(c[0] / max(prev0, vec3(1e-30)), vec3(0.0), vec3(MAX_RATIO));
-    tail = 1.0 / (1.0 - q);
-  }
   for (int k = 0; k < 10; ++k) {
     const vec3 before = order == 1 ? vec3(0.0) : imageLoad(total, ivec3(texel, k)).rgb;
-    imageStore(total, ivec3(texel, k), vec4(before + c[k] * tail, 1.0));
+    imageStore(total, ivec3(texel, k), vec4(before + c[k], 1.0));
     imageStore(order_out, ivec3(texel, k), vec4(c[k], 1.0));
   }
 }

@@ -49,13 +49,24 @@ LUT_FN vec2 transmittanceRMuFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
   return vec2(r, mu);
 }
 
-// Multiple-scattering LUT (Hillaire 2020): linear in mu_s in [-1, 1] and altitude in [0, Rt-Rg].
+// Multiple-scattering and irradiance LUTs: altitude linear in [0, Rt - Rg]; mu_s in [-1, 1]
+// through x = 0.5 + 0.5 sign(mu_s) sqrt(|mu_s|), so texels crowd at the horizon, where the
+// twilight values fall by orders of magnitude per degree (a linear mu_s axis, as in Hillaire
+// 2020, overestimated the sky at sun zenith 96 deg by 250% through linear interpolation).
+LUT_FN Number unitFromMuS(Number mu_s) {
+  const Number m = clamp(mu_s, -1.0, 1.0);
+  return 0.5 + 0.5 * (m < 0.0 ? -sqrt(-m) : sqrt(m));
+}
+LUT_FN Number muSFromUnit(Number x) {
+  const Number a = 2.0 * x - 1.0;
+  return a < 0.0 ? -a * a : a * a;
+}
 LUT_FN vec2 multipleScatteringUvFromHMuS(Number Rg, Number Rt, Number h, Number mu_s, vec2 size) {
-  return vec2(texelCoordFromUnit(clamp(0.5 * mu_s + 0.5, 0.0, 1.0), size.x),
+  return vec2(texelCoordFromUnit(unitFromMuS(mu_s), size.x),
               texelCoordFromUnit(clamp(h / (Rt - Rg), 0.0, 1.0), size.y));
 }
 LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
-  return vec2(unitFromTexelCoord(uv.y, size.y) * (Rt - Rg), 2.0 * unitFromTexelCoord(uv.x, size.x) - 1.0);
+  return vec2(unitFromTexelCoord(uv.y, size.y) * (Rt - Rg), muSFromUnit(unitFromTexelCoord(uv.x, size.x)));
 }
 
 // Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r: u = azimuth from the

@@ -1,10 +1,10 @@
 # GL tests: one binary, run once per backend (one backend per process). The backend comes from
 # SKY_TEST_BACKEND; any GL error during a test fails it.
 file(GLOB SKY_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp reference_cache.cpp)
-target_compile_definitions(sky_gl_tests PRIVATE SKY_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
+# The reference cache (SKY_REFERENCE_CACHE_DIR) comes with sky_test_reference (tests/support).
+add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
 target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_warnings GTest::gtest)
+target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_test_reference sky_warnings GTest::gtest)
 foreach(backend egl osmesa)
   gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}."
     PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl;${backend}"

@@ -27,7 +27,6 @@ void runMultipleScatteringLut(gl::ShaderCache& shaders, const AtmosphereQuality&
   luts.order_b.ensure(size, size, false, 10);
   const GLuint program = shaders.program({"", "", "atmosphere/directional_ms_lut.comp", {}});
   glUseProgram(program);
-  glProgramUniform1i(program, 3, q.multiple_scattering_orders);
   LutTexture* previous = &luts.order_b;
   LutTexture* current = &luts.order_a;
   for (int order = 1; order <= q.multiple_scattering_orders; ++order) {
@@ -44,6 +43,16 @@ void runMultipleScatteringLut(gl::ShaderCache& shaders, const AtmosphereQuality&
     std::swap(previous, current);
   }
   glBindTextureUnit(binding::kUnitPreviousOrder, 0);
+  if (q.multiple_scattering_orders >= 2) {
+    // After the swap `previous` holds c^N and `current` c^{N-1}.
+    const GLuint tail = shaders.program({"", "", "atmosphere/directional_ms_tail.comp", {}});
+    glUseProgram(tail);
+    glBindImageTexture(0, luts.total.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
+    glBindImageTexture(1, previous->id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
+    glBindImageTexture(2, current->id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA32F);
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  }
 }
 
 }  // namespace sky

@@ -1,0 +1,48 @@
+#version 450 core
+// directional_ms_tail: the orders above the last explicit one (N) of directional_ms_lut, as a
+// geometric series with one ratio per channel for the whole atmosphere,
+//   q = sum_texels c^N_0 / sum_texels c^{N-1}_0   (c_0: the isotropic SH coefficient),
+//   total += c^N q / (1 - q),   q clamped to <= 0.95 (bounded where a dense medium drives q to 1).
+// The ratio of successive orders tends to the transport operator's dominant eigenvalue, a global
+// property; a per-texel ratio is not: in the Earth's shadow each order spreads further in, so
+// c^N / c^{N-1} there approaches 1 and overestimated the twilight sky several-fold (measured).
+// One workgroup: a shared-memory reduction, then every invocation updates its share of texels.
+layout(local_size_x = 256) in;
+layout(binding = 0, rgba32f) uniform image2DArray total;
+layout(binding = 1, rgba32f) uniform readonly image2DArray last_order;      // c^N
+layout(binding = 2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
+
+const float MAX_RATIO = 0.95;
+shared vec3 sum_last[256];
+shared vec3 sum_previous[256];
+
+void main() {
+  const ivec2 size = imageSize(total).xy;
+  const int count = size.x * size.y;
+  const int id = int(gl_LocalInvocationIndex);
+  vec3 a = vec3(0.0), b = vec3(0.0);
+  for (int i = id; i < count; i += 256) {
+    const ivec2 t = ivec2(i % size.x, i / size.x);
+    a += imageLoad(last_order, ivec3(t, 0)).rgb;
+    b += imageLoad(previous_order, ivec3(t, 0)).rgb;
+  }
+  sum_last[id] = a;
+  sum_previous[id] = b;
+  barrier();
+  for (int stride = 128; stride > 0; stride /= 2) {
+    if (id < stride) {
+      sum_last[id] += sum_last[id + stride];
+      sum_previous[id] += sum_previous[id + stride];
+    }
+    barrier();
+  }
+  const vec3 q = clamp(sum_last[0] / max(sum_previous[0], vec3(1e-30)), vec3(0.0), vec3(MAX_RATIO));
+  const vec3 tail = q / (1.0 - q);
+  for (int i = id; i < count; i += 256) {
+    const ivec2 t = ivec2(i % size.x, i / size.x);
+    for (int k = 0; k < 10; ++k) {
+      const vec3 c = imageLoad(last_order, ivec3(t, k)).rgb;
+      imageStore(total, ivec3(t, k), vec4(imageLoad(total, ivec3(t, k)).rgb + c * tail, 1.0));
+    }
+  }
+}
