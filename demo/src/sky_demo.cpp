@@ -1,17 +1,20 @@
 // sky-demo: the interactive window. GLFW gives a 4.5 core context that the engine wraps as a
-// host context; Dear ImGui shows the scene controls and the per-pass GPU times.
-// Keys: arrows move the sun (left/right azimuth, up/down zenith), PageUp/PageDown camera
-// altitude, F12 writes a screenshot (EXR + PNG), Esc quits.
+// host context; Dear ImGui shows the scene controls and the per-pass times.
+// Camera: right mouse drag looks around, W/S/A/D move horizontally (speed grows with altitude),
+// Q/E down/up, PageUp/PageDown multiply the altitude. Arrows move the sun. F12 writes a
+// screenshot (the physical EXR, the tone-mapped PNG, and the window with its UI), Esc quits.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <ctime>
+#include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli_args.h"
 #include "sky/context.h"
@@ -26,23 +29,98 @@ const std::vector<FlagSpec> kFlags = {
     {"--scene", true, false, "JSON scene file to start from"},
     {"--width", true, false, "window width [64, 8192] (default 1280)"},
     {"--height", true, false, "window height [64, 8192] (default 720)"},
-    {"--frames", true, false, "quit after this many frames (for tests and screenshots) [1, 1e6]"},
-    {"--screenshot", true, false, "write PREFIX.exr and PREFIX.png after the last frame"},
+    {"--frames", true, false, "quit after this many frames (tests, screenshots) [1, 1000000]"},
+    {"--screenshot", true, false, "after the last frame write PREFIX.exr, PREFIX.png and PREFIX-window.png"},
 };
+
+const char* kPresets[] = {"earth", "clear-sky-2016", "hazy-earth", "mars"};
+const char* kQualities[] = {"low", "default", "high"};
+const char* kMethods[] = {"lut", "per_pixel", "brute_force"};
+const char* kModels[] = {"directional", "hillaire"};
 
 void glfwError(int code, const char* message) { std::fprintf(stderr, "sky-demo: GLFW %d: %s\n", code, message); }
-
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
+// Quality levels: LUT sizes and step counts, measured in docs/bench (error against cost).
+sky::AtmosphereQuality qualityLevel(int level) {
+  sky::AtmosphereQuality q;
+  if (level == 0) {
+    q.multiple_scattering_size = 16;
+    q.multiple_scattering_orders = 2;
+    q.sky_view_width = 96;
+    q.sky_view_height = 54;
+    q.sky_view_steps = 16;
+    q.per_pixel_steps = 16;
+  } else if (level == 2) {
+    q.multiple_scattering_size = 64;
+    q.multiple_scattering_steps = 40;
+    q.multiple_scattering_sqrt_directions = 8;
+    q.multiple_scattering_orders = 4;
+    q.sky_view_width = 256;
+    q.sky_view_height = 144;
+    q.sky_view_steps = 48;
+    q.per_pixel_steps = 64;
+  }
+  return q;
+}
+
 struct Ui {
-  float sun_zenith, sun_azimuth, altitude_km, ev100;
-  int primary_steps, light_steps;
+  float sun_zenith = 60, sun_azimuth = 0, altitude_m = 100, heading = 30, pitch = 10, fov = 70, ev100 = 14;
+  int preset = 0, quality = 1, method = 0, model = 0;
+  bool sun_disc = true;
+  bool auto_ev = true;
 };
 
-void screenshot(const sky::Renderer& r, const std::string& prefix) {
+// Auto exposure for a physical sky: EV100 from the altitude and sun, roughly matching the
+// "sunny 16" rule at noon and opening up through twilight; an explicit slider overrides it.
+float autoEv100(float sun_zenith) {
+  const float elevation = 90.0f - sun_zenith;
+  return std::clamp(13.0f + 0.5f * std::min(elevation, 6.0f) / 6.0f * 2.0f + (elevation < 0 ? elevation * 0.9f : 0.0f), 2.0f, 15.0f);
+}
+
+void writeWindowPng(const std::string& path, int w, int h) {
+  std::vector<unsigned char> rgba(static_cast<size_t>(w) * h * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  sky::Image img;
+  img.width = w;
+  img.height = h;
+  img.channels = 3;
+  img.pixels.resize(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        img.pixels[(static_cast<size_t>(y) * w + x) * 3 + c] =
+            rgba[(static_cast<size_t>(h - 1 - y) * w + x) * 4 + c] / 255.0f;
+      }
+    }
+  }
+  sky::writeImageFile(path, img);
+}
+
+void screenshot(const sky::Renderer& r, const std::string& prefix, int w, int h) {
   sky::writeImageFile(prefix + ".exr", r.readRadiance());
   sky::writeImageFile(prefix + ".png", r.readTonemapped());
-  std::printf("sky-demo: wrote %s.exr and %s.png\n", prefix.c_str(), prefix.c_str());
+  writeWindowPng(prefix + "-window.png", w, h);
+  std::printf("sky-demo: wrote %s.exr, %s.png and %s-window.png\n", prefix.c_str(), prefix.c_str(), prefix.c_str());
+}
+
+void moveCamera(GLFWwindow* window, Ui& ui, float dt) {
+  // Horizontal motion only changes the view (the planet is uniform), vertical motion the altitude.
+  const float speed = std::max(10.0f, ui.altitude_m) * dt;
+  if (glfwGetKey(window, GLFW_KEY_E) == GLFW_PRESS) ui.altitude_m += speed;
+  if (glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) ui.altitude_m -= speed;
+  if (glfwGetKey(window, GLFW_KEY_PAGE_UP) == GLFW_PRESS) ui.altitude_m *= 1.05f;
+  if (glfwGetKey(window, GLFW_KEY_PAGE_DOWN) == GLFW_PRESS) ui.altitude_m /= 1.05f;
+  if (glfwGetKey(window, GLFW_KEY_A) == GLFW_PRESS) ui.heading += 40.0f * dt;
+  if (glfwGetKey(window, GLFW_KEY_D) == GLFW_PRESS) ui.heading -= 40.0f * dt;
+  if (glfwGetKey(window, GLFW_KEY_LEFT) == GLFW_PRESS) ui.sun_azimuth -= 30.0f * dt;
+  if (glfwGetKey(window, GLFW_KEY_RIGHT) == GLFW_PRESS) ui.sun_azimuth += 30.0f * dt;
+  if (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS) ui.sun_zenith -= 10.0f * dt;
+  if (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS) ui.sun_zenith += 10.0f * dt;
+  ui.altitude_m = std::clamp(ui.altitude_m, 0.0f, 1e8f);
+  ui.sun_zenith = std::clamp(ui.sun_zenith, 0.0f, 180.0f);
 }
 
 int run(int argc, char** argv) {
@@ -57,7 +135,7 @@ int run(int argc, char** argv) {
   const long max_frames = args.has("--frames") ? args.integer("--frames", 1, 1000000) : -1;
 
   glfwSetErrorCallback(glfwError);
-  if (!glfwInit()) throw std::runtime_error("GLFW could not initialise (is there a display? try xvfb-run)");
+  if (!glfwInit()) throw std::runtime_error("GLFW could not initialise (no display? run it under xvfb-run)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -73,39 +151,64 @@ int run(int argc, char** argv) {
   int status = 0;
   {
     auto context = sky::createHostContext(glfwProc);
-    sky::Renderer renderer(*context, sky::RendererOptions{"", false});
-
+    sky::Renderer renderer(*context, sky::RendererOptions{"", true});
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
-    Ui ui{static_cast<float>(scene.sun.zenith_deg), static_cast<float>(scene.sun.azimuth_deg),
-          static_cast<float>(scene.camera.altitude_m / 1000.0), static_cast<float>(scene.exposure.ev100),
-          scene.sky_march.primary_steps, scene.sky_march.light_steps};
+    Ui ui;
+    ui.sun_zenith = static_cast<float>(scene.sun.zenith_deg);
+    ui.sun_azimuth = static_cast<float>(scene.sun.azimuth_deg);
+    ui.altitude_m = static_cast<float>(scene.camera.altitude_m);
+    ui.heading = static_cast<float>(scene.camera.heading_deg);
+    ui.pitch = static_cast<float>(scene.camera.pitch_deg);
+    ui.fov = static_cast<float>(scene.camera.fov_deg);
     std::vector<sky::PassTime> times;
+    double last = glfwGetTime();
+    double last_x = 0, last_y = 0;
     for (long frame = 0; !glfwWindowShouldClose(window) && (max_frames < 0 || frame < max_frames); ++frame) {
       glfwPollEvents();
+      const double now = glfwGetTime();
+      const float dt = static_cast<float>(std::min(now - last, 0.1));
+      last = now;
       if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(window, GLFW_TRUE);
-      if (glfwGetKey(window, GLFW_KEY_LEFT) == GLFW_PRESS) ui.sun_azimuth -= 1.0f;
-      if (glfwGetKey(window, GLFW_KEY_RIGHT) == GLFW_PRESS) ui.sun_azimuth += 1.0f;
-      if (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS) ui.sun_zenith -= 0.5f;
-      if (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS) ui.sun_zenith += 0.5f;
-      if (glfwGetKey(window, GLFW_KEY_PAGE_UP) == GLFW_PRESS) ui.altitude_km *= 1.05f;
-      if (glfwGetKey(window, GLFW_KEY_PAGE_DOWN) == GLFW_PRESS) ui.altitude_km /= 1.05f;
+      double mx = 0, my = 0;
+      glfwGetCursorPos(window, &mx, &my);
+      if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse) {
+        ui.heading -= static_cast<float>(mx - last_x) * 0.2f;
+        ui.pitch = std::clamp(ui.pitch - static_cast<float>(my - last_y) * 0.2f, -89.0f, 89.0f);
+      }
+      last_x = mx;
+      last_y = my;
+      if (!ImGui::GetIO().WantCaptureKeyboard) moveCamera(window, ui, dt);
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      ImGui::Begin("sky");
-      ImGui::SliderFloat("sun zenith (deg)", &ui.sun_zenith, 0.0f, 110.0f);
-      ImGui::SliderFloat("sun azimuth (deg)", &ui.sun_azimuth, -180.0f, 180.0f);
-      ImGui::SliderFloat("camera altitude (km)", &ui.altitude_km, 0.0f, 1000.0f, "%.3f",
-                         ImGuiSliderFlags_Logarithmic);
-      ImGui::SliderFloat("EV100", &ui.ev100, 0.0f, 18.0f);
-      ImGui::SliderInt("primary steps", &ui.primary_steps, 1, 256);
-      ImGui::SliderInt("light steps", &ui.light_steps, 1, 64);
-      for (const sky::PassTime& t : times) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.gpu_ms);
+      ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+      ImGui::Begin("sky", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+      ImGui::Combo("atmosphere", &ui.preset, kPresets, IM_ARRAYSIZE(kPresets));
+      ImGui::SliderFloat("sun zenith", &ui.sun_zenith, 0.0f, 110.0f, "%.1f deg");
+      ImGui::SliderFloat("sun azimuth", &ui.sun_azimuth, -180.0f, 180.0f, "%.1f deg");
+      ImGui::SliderFloat("altitude", &ui.altitude_m, 0.0f, 1e8f, "%.0f m", ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("heading", &ui.heading, -180.0f, 180.0f, "%.1f deg");
+      ImGui::SliderFloat("pitch", &ui.pitch, -89.0f, 89.0f, "%.1f deg");
+      ImGui::SliderFloat("fov", &ui.fov, 10.0f, 120.0f, "%.0f deg");
+      ImGui::Checkbox("auto EV", &ui.auto_ev);
+      if (!ui.auto_ev) ImGui::SliderFloat("EV100", &ui.ev100, 0.0f, 18.0f);
+      ImGui::Checkbox("sun disc", &ui.sun_disc);
+      ImGui::Combo("method", &ui.method, kMethods, IM_ARRAYSIZE(kMethods));
+      ImGui::Combo("multiple scattering", &ui.model, kModels, IM_ARRAYSIZE(kModels));
+      ImGui::Combo("quality", &ui.quality, kQualities, IM_ARRAYSIZE(kQualities));
+      ImGui::Separator();
+      ImGui::Text("%s", context->info().renderer.c_str());
+      double total = 0;
+      for (const sky::PassTime& t : times) {
+        ImGui::Text("%-24s gpu %7.2f ms  wall %7.2f ms", t.name.c_str(), t.gpu_ms, t.cpu_ms);
+        total += t.cpu_ms;
+      }
+      ImGui::Text("frame (wall) %.2f ms", total);
       ImGui::End();
       ImGui::Render();
 
@@ -113,27 +216,31 @@ int run(int argc, char** argv) {
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       scene.width = std::max(fb_w, 1);
       scene.height = std::max(fb_h, 1);
-      scene.sun.zenith_deg = std::clamp(ui.sun_zenith, 0.0f, 180.0f);
-      ui.sun_azimuth = ui.sun_azimuth > 180.0f ? ui.sun_azimuth - 360.0f
-                       : ui.sun_azimuth < -180.0f ? ui.sun_azimuth + 360.0f : ui.sun_azimuth;
-      scene.sun.azimuth_deg = ui.sun_azimuth;
-      ui.altitude_km = std::clamp(ui.altitude_km, 0.0f, 100000.0f);
-      scene.camera.altitude_m = 1000.0 * ui.altitude_km;
-      scene.exposure.ev100 = ui.ev100;
-      scene.sky_march.primary_steps = ui.primary_steps;
-      scene.sky_march.light_steps = ui.light_steps;
+      scene.atmosphere = {kPresets[ui.preset], ""};
+      scene.sun.zenith_deg = ui.sun_zenith;
+      scene.sun.azimuth_deg = std::remainder(ui.sun_azimuth, 360.0f);
+      scene.camera.altitude_m = ui.altitude_m;
+      scene.camera.heading_deg = std::remainder(ui.heading, 360.0f);
+      scene.camera.pitch_deg = ui.pitch;
+      scene.camera.fov_deg = ui.fov;
+      scene.exposure.ev100 = ui.auto_ev ? autoEv100(ui.sun_zenith) : ui.ev100;
+      scene.sky.sun_disc = ui.sun_disc;
+      scene.sky.method = sky::parseSkyMethod(kMethods[ui.method]);
+      scene.sky.multiple_scattering = sky::parseMultipleScattering(kModels[ui.model]);
+      scene.sky.quality = qualityLevel(ui.quality);
       renderer.setScene(scene, sky::OutputRequest{true});
       times = renderer.renderFrame();
       renderer.blitTonemapped(0, fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      glfwSwapBuffers(window);
+      const bool last_frame = max_frames >= 0 && frame + 1 == max_frames;
+      if (last_frame && args.has("--screenshot")) screenshot(renderer, args.str("--screenshot"), fb_w, fb_h);
       if (glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS) {
         char name[64];
         std::snprintf(name, sizeof name, "sky-demo-%ld", static_cast<long>(std::time(nullptr)));
-        screenshot(renderer, name);
+        screenshot(renderer, name, fb_w, fb_h);
       }
+      glfwSwapBuffers(window);
     }
-    if (args.has("--screenshot")) screenshot(renderer, args.str("--screenshot"));
     if (context->glErrorCount() != 0) {
       std::fprintf(stderr, "sky-demo: %d GL error(s)\n", context->glErrorCount());
       status = 1;
@@ -152,8 +259,11 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
+  } catch (const sky::cli::UsageError& e) {
+    std::fprintf(stderr, "sky-demo: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sky-demo: %s\n", e.what());
-    return e.what()[0] == '-' ? 2 : 1;
+    return 1;
   }
 }
