@@ -28,6 +28,6 @@ vec3 multipleScatteringSource(vec3 p, float r, float h, float mu_s, vec3 d, vec3
       sigma_s += componentDensity(atmosphere.components[i], h) * atmosphere.components[i].sigma_s.rgb;
     }
   }
-  return sigma_s * texture(multiple_scattering_lut, uv).rgb;
+  return sigma_s * textureLod(multiple_scattering_lut, uv, 0.0).rgb;
 #endif
 }

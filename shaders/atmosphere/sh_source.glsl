@@ -21,7 +21,7 @@ vec3 shCoordinates(vec3 p, float r, float mu_s, vec3 d, vec3 s) {
 vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
   vec3 band[4] = vec3[4](vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));
   for (int k = 0; k < 10; ++k) {
-    band[shBand(k)] += texture(field, vec3(uv, float(k))).rgb * shBasis(k, coord.x, coord.y, coord.z);
+    band[shBand(k)] += textureLod(field, vec3(uv, float(k)), 0.0).rgb * shBasis(k, coord.x, coord.y, coord.z);
   }
   vec3 source = vec3(0.0);
   for (int i = 0; i < MAX_COMPONENTS; ++i) {
@@ -38,7 +38,7 @@ vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
 
 vec3 shIrradianceUp(sampler2DArray field, vec2 uv) {
   // Y_k(up) for the m = 0 terms: k = 0, 1, 3 (k = 6 has A_3 = 0).
-  return max(3.14159265358979 * 0.28209479177387814 * texture(field, vec3(uv, 0.0)).rgb +
-             2.0943951023931953 * 0.4886025119029199 * texture(field, vec3(uv, 1.0)).rgb +
-             0.7853981633974483 * 0.6307831305050401 * texture(field, vec3(uv, 3.0)).rgb, vec3(0.0));
+  return max(3.14159265358979 * 0.28209479177387814 * textureLod(field, vec3(uv, 0.0), 0.0).rgb +
+             2.0943951023931953 * 0.4886025119029199 * textureLod(field, vec3(uv, 1.0), 0.0).rgb +
+             0.7853981633974483 * 0.6307831305050401 * textureLod(field, vec3(uv, 3.0), 0.0).rgb, vec3(0.0));
 }

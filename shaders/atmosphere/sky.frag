@@ -34,7 +34,7 @@ const vec3 LIMB_DARKENING_EXPONENT = vec3(-0.023) + 0.292 / vec3(0.680, 0.550, 0
 vec3 skyIrradiance(float h, float mu_s) {
   const vec2 uv = irradianceUvFromHMuS(atmosphere.bottom_radius, atmosphere.top_radius, h, mu_s,
                                        vec2(textureSize(irradiance_lut, 0)));
-  return texture(irradiance_lut, uv).rgb;
+  return textureLod(irradiance_lut, uv, 0.0).rgb;
 }
 
 // Radiance of the sun disc towards d (0 outside the disc), before atmospheric transmittance.

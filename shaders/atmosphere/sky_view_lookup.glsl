@@ -8,5 +8,5 @@ vec3 lookupSkyView(vec3 d) {
   const float phi = atan(d.y, d.x) - view.sun_azimuth;  // azimuth from the sun's
   const vec2 uv = skyViewUvFromZenithAzimuth(atmosphere.bottom_radius, r0, theta, phi,
                                              vec2(textureSize(sky_view_lut, 0)));
-  return texture(sky_view_lut, uv).rgb;
+  return textureLod(sky_view_lut, uv, 0.0).rgb;
 }

@@ -1,11 +1,13 @@
 // Lookups in the transmittance LUT. Needs bindings.glsl, atmosphere_params.glsl, lut_mapping.glsl.
+// All LUT lookups use textureLod(.., 0): the LUTs have one level, and implicit derivatives cost
+// a fragment shader (on llvmpipe notably) for nothing.
 layout(binding = UNIT_TRANSMITTANCE) uniform sampler2D transmittance_lut;
 
 // T from radius r along mu to the top (the ray must not hit the ground).
 vec3 lookupTransmittanceToTop(float r, float mu) {
   const vec2 uv = transmittanceUvFromRMu(atmosphere.bottom_radius, atmosphere.top_radius, r, mu,
                                          vec2(textureSize(transmittance_lut, 0)));
-  return texture(transmittance_lut, uv).rgb;
+  return textureLod(transmittance_lut, uv, 0.0).rgb;
 }
 
 // Transmittance to the sun averaged over its disc, with the planet hiding part of the disc near
