@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "atmosphere/aerial_perspective_lut.h"
 #include "atmosphere/atmosphere_params.h"
 #include "atmosphere/brute_force_sky.h"
 #include "atmosphere/irradiance_lut.h"
@@ -18,6 +19,7 @@
 #include "gl/gpu_timer.h"
 #include "gl/shader_cache.h"
 #include "post/tonemap.h"
+#include "scene/terrain_pass.h"
 
 namespace sky {
 namespace {
@@ -37,8 +39,10 @@ class GlStateGuard {
   ~GlStateGuard() {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb_));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb_));
-    glUseProgram(static_cast<GLuint>(program_));
-    glBindVertexArray(static_cast<GLuint>(vao_));
+    // A program or VAO deleted while current stays alive only until unbound: restore only what
+    // still exists.
+    glUseProgram(glIsProgram(static_cast<GLuint>(program_)) ? static_cast<GLuint>(program_) : 0);
+    glBindVertexArray(glIsVertexArray(static_cast<GLuint>(vao_)) ? static_cast<GLuint>(vao_) : 0);
     glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
     blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
     depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
@@ -84,6 +88,7 @@ struct Renderer::Impl {
   gl::Buffer post_block = gl::createBuffer();
   LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
   MultipleScatteringLuts multiple_scattering;
+  AerialPerspectiveLut aerial_perspective;
   Scene scene;
   OutputRequest output;
   FramePlan plan;
@@ -119,6 +124,12 @@ struct Renderer::Impl {
     glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering.total.id());
     glBindTextureUnit(binding::kUnitIrradiance, irradiance_lut.id());
     glBindTextureUnit(binding::kUnitSkyView, sky_view_lut.id());
+    glBindTextureUnit(binding::kUnitAerialPerspective, aerial_perspective.inscatter.id());
+    glBindTextureUnit(binding::kUnitAerialTransmittance, aerial_perspective.transmittance.id());
+    const RenderTarget* color = targets.find("scene_color");
+    const RenderTarget* depth = targets.find("scene_depth");
+    glBindTextureUnit(binding::kUnitSceneColor, color ? color->texture.id() : 0);
+    glBindTextureUnit(binding::kUnitDepth, depth ? depth->texture.id() : 0);
   }
 
   Impl(Context& c, const RendererOptions& o)
@@ -210,6 +221,10 @@ std::vector<PassTime> Renderer::renderFrame() {
     } else if (pass.name == "sky_view_lut") {
       runSkyViewLut(m.shaders, q, pass.defines, m.sky_view_lut);
       m.sky_view_key = m.skyViewKey();
+    } else if (pass.name == "terrain") {
+      runTerrainPass(ctx, pass);
+    } else if (pass.name == "aerial_perspective_lut") {
+      runAerialPerspectiveLut(m.shaders, q, pass.defines, m.aerial_perspective);
     } else if (pass.name == "sky") runSkyPass(ctx, pass);
     else if (pass.name == "tonemap") runTonemap(ctx, pass);
     else throw std::logic_error("no driver for planned pass " + pass.name);
@@ -248,6 +263,7 @@ std::vector<std::string> Renderer::allocatedTextures() const {
   for (const auto& [name, lut] : luts) {
     if (*lut) names.push_back(name);
   }
+  if (impl_->aerial_perspective.size > 0) names.push_back("aerial_perspective_lut");
   return names;
 }
 

@@ -19,14 +19,47 @@ vec3 energyConservingStep(vec3 sigma_t, float dt) {
   return mix((1.0 - exp(-x)) / max(sigma_t, vec3(1e-30)), series, lessThan(x, vec3(1e-3)));
 }
 
-// The ray starts at o (planet-centred, inside the atmosphere, altitude h0) along unit d; s is the
-// unit sun direction.
-MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
+// In-scattering sample at distance t along the ray (o, h0, d) with r0 = |o|, mu = cos(o, d):
+// returns the source E [sum_i rho_i sigma_s,i p_i(nu) T_sun + J_ms] and sigma_t there.
+vec3 scatteringSourceAt(vec3 o, float r0, float h0, float mu, vec3 d, vec3 s, float t, out vec3 sigma_t) {
   const float R = atmosphere.bottom_radius;
+  const float b = t * (2.0 * r0 * mu + t);
+  const float r = sqrt(max(r0 * r0 + b, 0.0));
+  const float h = (h0 * (r0 + R) + b) / (r + R);
+  const float mu_s = dot(o + t * d, s) / r;
+  const float nu = dot(d, s);
+  vec3 single = vec3(0.0);
+  sigma_t = vec3(0.0);
+  for (int k = 0; k < MAX_COMPONENTS; ++k) {
+    if (k < atmosphere.component_count) {
+      const MediumComponent c = atmosphere.components[k];
+      const float rho = componentDensity(c, h);
+      sigma_t += rho * (c.sigma_s.rgb + c.sigma_a.rgb);
+      single += rho * c.sigma_s.rgb * componentPhase(c, nu);
+    }
+  }
+  return atmosphere.solar_irradiance.rgb *
+         (single * lookupSunTransmittance(r, mu_s) + multipleScatteringSource(o + t * d, r, h, mu_s, d, s));
+}
+
+// Adds the segment [t0, t1] of the ray to m, in `steps` uniform steps.
+void marchSegment(vec3 o, float h0, vec3 d, vec3 s, float t0, float t1, int steps, inout MarchResult m) {
   const float r0 = length(o);
   const float mu = dot(o, d) / r0;
-  const float nu = dot(d, s);
-  const vec3 E = atmosphere.solar_irradiance.rgb;
+  const float dt = (t1 - t0) / float(steps);
+  for (int i = 0; i < steps; ++i) {
+    vec3 sigma_t;
+    const vec3 source = scatteringSourceAt(o, r0, h0, mu, d, s, t0 + (float(i) + 0.5) * dt, sigma_t);
+    m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);
+    m.transmittance *= exp(-sigma_t * dt);
+  }
+}
+
+// The ray starts at o (planet-centred, inside the atmosphere, altitude h0) along unit d; s is the
+// unit sun direction. Steps t_i = D ((i + 0.5)/N)^2, widths D (2i + 1)/N^2.
+MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
+  const float r0 = length(o);
+  const float mu = dot(o, d) / r0;
   MarchResult m;
   m.radiance = vec3(0.0);
   m.transmittance = vec3(1.0);
@@ -34,21 +67,8 @@ MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps
   for (int i = 0; i < steps; ++i) {
     const float t = D * (float(i) + 0.5) * (float(i) + 0.5) / (fn * fn);
     const float dt = D * (2.0 * float(i) + 1.0) / (fn * fn);
-    const float b = t * (2.0 * r0 * mu + t);
-    const float r = sqrt(max(r0 * r0 + b, 0.0));
-    const float h = (h0 * (r0 + R) + b) / (r + R);
-    const float mu_s = dot(o + t * d, s) / r;
-    vec3 sigma_t = vec3(0.0), single = vec3(0.0);
-    for (int k = 0; k < MAX_COMPONENTS; ++k) {
-      if (k < atmosphere.component_count) {
-        const MediumComponent c = atmosphere.components[k];
-        const float rho = componentDensity(c, h);
-        sigma_t += rho * (c.sigma_s.rgb + c.sigma_a.rgb);
-        single += rho * c.sigma_s.rgb * componentPhase(c, nu);
-      }
-    }
-    const vec3 source = E * (single * lookupSunTransmittance(r, mu_s) +
-                             multipleScatteringSource(o + t * d, r, h, mu_s, d, s));
+    vec3 sigma_t;
+    const vec3 source = scatteringSourceAt(o, r0, h0, mu, d, s, t, sigma_t);
     m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);
     m.transmittance *= exp(-sigma_t * dt);
   }

@@ -6,8 +6,14 @@
 // Lambertian ground lit by the sun and the sky irradiance LUT, and the sun disc with limb
 // darkening (Hestroffer & Magnan 1998: I(mu)/I(1) = mu^a, a(lambda) = -0.023 + 0.292/lambda[um]),
 // normalised so the disc's irradiance is the atmosphere's solar irradiance.
+// With opaque geometry (SKY_OPAQUE 1: the demo terrain or a host's colour + depth), pixels whose
+// depth is not the far plane show the surface's radiance through the atmosphere in front of it:
+// from the aerial-perspective froxels, or with SKY_PER_PIXEL_MARCH by marching to the surface.
 #ifndef SKY_PER_PIXEL_MARCH
 #define SKY_PER_PIXEL_MARCH 0
+#endif
+#ifndef SKY_OPAQUE
+#define SKY_OPAQUE 0
 #endif
 #include "../common/constants.glsl"
 #include "../common/bindings.glsl"
@@ -23,6 +29,12 @@
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"
 #include "sky_view_lookup.glsl"
+#if SKY_OPAQUE
+#include "aerial_perspective_lookup.glsl"
+layout(binding = UNIT_SCENE_COLOR) uniform sampler2D scene_color;
+layout(binding = UNIT_DEPTH) uniform sampler2D scene_depth;
+layout(location = 2) uniform float aerial_max_distance;
+#endif
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
 layout(location = 0) uniform int march_steps;
@@ -60,11 +72,31 @@ void main() {
   vec3 o = vec3(0.0, 0.0, r0);
   float mu = d.z;
 
+  float t_surface = -1.0;  // distance to opaque geometry, -1 if none
+  vec3 surface = vec3(0.0);
+#if SKY_OPAQUE
+  {
+    const ivec2 px = ivec2(gl_FragCoord.xy);
+    const float depth = texelFetch(scene_depth, px, 0).r;
+    if (depth < 1.0) {
+      t_surface = distanceFromDepth(depth, d);
+      surface = texelFetch(scene_color, px, 0).rgb;
+#if !SKY_PER_PIXEL_MARCH
+      out_radiance = vec4(applyAerialPerspective(surface, gl_FragCoord.xy / view.viewport, t_surface,
+                                                 aerial_max_distance), 1.0);
+      return;
+#endif
+    }
+  }
+#endif
+
   bool in_atmosphere = true;
+  float t_entry = 0.0;
   if (h0 > H_top) {
     float t_in, t_out;
     if (!enterAtmosphereFromAbove(r0, mu, h0 - H_top, Rt, t_in, t_out)) in_atmosphere = false;
     else {
+      t_entry = t_in;
       o += t_in * d;
       r0 = Rt;
       h0 = H_top;
@@ -79,6 +111,10 @@ void main() {
   if (in_atmosphere) {
     D = viewRayLength(r0, h0, mu, hits_ground);
 #if SKY_PER_PIXEL_MARCH
+    if (t_surface >= 0.0 && t_surface - t_entry < D) {  // the march ends on the opaque surface
+      D = max(t_surface - t_entry, 0.0);
+      hits_ground = false;
+    }
     const MarchResult m = marchScattering(o, h0, d, s, D, march_steps);
     radiance = m.radiance;
     transmittance = m.transmittance;
@@ -87,7 +123,9 @@ void main() {
     transmittance = hits_ground ? lookupTransmittanceAlong(r0, mu, D, true) : lookupTransmittanceToTop(r0, mu);
 #endif
   }
-  if (hits_ground) {
+  if (t_surface >= 0.0) {
+    radiance += transmittance * surface;  // SKY_PER_PIXEL_MARCH with opaque geometry
+  } else if (hits_ground) {
     const vec3 n = normalize(o + D * d);
     const float mu_g = dot(n, s);
     const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) +

@@ -15,7 +15,16 @@ layout(std140, binding = 1) uniform ViewBlock {
   int primary_steps;
   int light_steps;
   float pad0;
+  mat4 view_projection;  // world (origin on the ground below the camera, +Z up, m) -> clip
+  vec4 depth_range;      // x: near, y: far (m) of view_projection
 } view;
+
+// Distance along the pixel's ray to the surface behind window depth `depth` ([0, 1]).
+float distanceFromDepth(float depth, vec3 d) {
+  const float n = view.depth_range.x, f = view.depth_range.y;
+  const float z_eye = 2.0 * n * f / ((f + n) - (2.0 * depth - 1.0) * (f - n));
+  return z_eye / max(dot(d, view.camera_forward.xyz), 1e-6);
+}
 
 // View direction of the pixel whose centre is gl_FragCoord (origin bottom-left). Image row 0
 // is the top row: the readback flips rows.

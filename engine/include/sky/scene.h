@@ -56,6 +56,9 @@ struct AtmosphereQuality {
   int sky_view_width = 192, sky_view_height = 108;            // [4, 4096]
   int sky_view_steps = 30;                                    // [1, 1024]
   int per_pixel_steps = 32;                                   // [1, 1024]
+  int aerial_perspective_size = 32;                           // froxels per axis [4, 256]
+  int aerial_perspective_steps = 2;                           // march steps per slice [1, 64]
+  double aerial_perspective_distance_m = 32000;               // last slice [100, 1e6]
   bool operator==(const AtmosphereQuality&) const = default;
 };
 
@@ -72,6 +75,16 @@ struct SkyDesc {
   AtmosphereQuality quality;
 };
 
+// A procedural terrain (the demo's opaque geometry): a height field of `cells` x `cells` quads
+// over a square of side extent_m centred below the camera. Needs the perspective projection.
+struct TerrainDesc {
+  bool enabled = false;
+  int cells = 256;             // [1, 2048]
+  double extent_m = 40000;     // [10, 1e6]
+  double height_m = 1500;      // [0, 1e4]
+  double albedo[3] = {0.13, 0.11, 0.08};  // at (680, 550, 440) nm, [0, 1]
+};
+
 struct ExposureDesc {
   double ev100 = 14.0;  // exposure value at ISO 100; scale = 1 / (1.2 * 2^EV100) on luminance
 };
@@ -81,6 +94,7 @@ struct Scene {
   SunDesc sun;
   CameraDesc camera;
   SkyDesc sky;
+  TerrainDesc terrain;
   SkyMarchQuality sky_march;
   ExposureDesc exposure;
   int width = 640, height = 360;  // [1, 8192]

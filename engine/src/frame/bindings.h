@@ -4,5 +4,5 @@ namespace sky::binding {
 inline constexpr unsigned kBlockAtmosphere = 0, kBlockView = 1, kBlockPost = 2;
 inline constexpr unsigned kUnitTransmittance = 0, kUnitMultipleScattering = 1, kUnitSkyView = 2,
                           kUnitIrradiance = 3, kUnitAerialPerspective = 4, kUnitDepth = 5, kUnitPreviousOrder = 6,
-                          kUnitRadiance = 7;
+                          kUnitRadiance = 7, kUnitAerialTransmittance = 8, kUnitSceneColor = 9;
 }  // namespace sky::binding

@@ -66,6 +66,18 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   }
   const bool camera_inside = scene.camera.altitude_m < cache.atmosphere_top_altitude_m;
   const bool use_sky_view = scene.sky.method == SkyMethod::Lut && camera_inside;
+  const bool opaque = scene.terrain.enabled;
+  if (opaque) {
+    const long long cells = scene.terrain.cells;
+    plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"}, {},
+                           "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth", 0, 0});
+    if (use_sky_view) {
+      const long long n = q.aerial_perspective_size;
+      plan.passes.push_back({"aerial_perspective_lut", "compute", {"atmosphere/aerial_perspective_lut.comp"},
+                             {ms_define}, "opaque geometry in view: froxel in-scattering and transmittance",
+                             n * q.aerial_perspective_steps, n * q.aerial_perspective_steps});
+    }
+  }
   if (use_sky_view && !cache.sky_view_valid) {
     plan.passes.push_back({"sky_view_lut", "compute", {"atmosphere/sky_view_lut.comp"}, {ms_define},
                            "camera altitude, sun zenith or the atmosphere changed",
@@ -73,13 +85,15 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   }
   std::string reason;
   if (use_sky_view) reason = "sky from the sky-view LUT, ground and sun disc per pixel";
+  if (opaque) reason += use_sky_view ? "; aerial perspective over opaque geometry from the froxels"
+                                     : "; the march ends on opaque geometry";
   else if (!camera_inside) reason = "camera above the atmosphere: per-pixel march (a sky-view LUT cannot serve it)";
   else reason = "sky.method per_pixel: per-pixel march fed by the transmittance and multiple-scattering LUTs";
   const long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
   plan.passes.push_back(
       {"sky", "fragment", {"common/fullscreen.vert", "atmosphere/sky.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
-        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define},
+        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define, {"SKY_OPAQUE", opaque ? "1" : "0"}},
        reason, per_pixel, per_pixel});
 }
 

@@ -24,6 +24,20 @@ RenderTarget& RenderTargets::get(const std::string& name, int width, int height,
   return t;
 }
 
+RenderTarget& RenderTargets::getDepth(const std::string& name, int width, int height) {
+  RenderTarget& t = targets_[name];
+  if (t.texture && t.width == width && t.height == height) return t;
+  t.texture = gl::createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(t.texture.id(), 1, GL_DEPTH_COMPONENT32F, width, height);
+  glTextureParameteri(t.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(t.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  t.framebuffer.reset();
+  t.width = width;
+  t.height = height;
+  t.format = GL_DEPTH_COMPONENT32F;
+  return t;
+}
+
 const RenderTarget* RenderTargets::find(const std::string& name) const {
   auto it = targets_.find(name);
   return it == targets_.end() ? nullptr : &it->second;

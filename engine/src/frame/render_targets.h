@@ -20,6 +20,8 @@ class RenderTargets {
  public:
   // Returns the target `name`, (re)allocating it when its size or format changed.
   RenderTarget& get(const std::string& name, int width, int height, GLenum internal_format);
+  // A DEPTH_COMPONENT32F texture (no framebuffer of its own: attach it to a colour target's).
+  RenderTarget& getDepth(const std::string& name, int width, int height);
   const RenderTarget* find(const std::string& name) const;
   std::vector<std::string> names() const;
 

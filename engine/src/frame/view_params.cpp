@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace sky {
 namespace {
@@ -41,7 +42,27 @@ GpuView makeGpuView(const Scene& scene) {
   v.sun_azimuth = static_cast<float>(scene.sun.azimuth_deg * kDeg);
   v.primary_steps = scene.sky_march.primary_steps;
   v.light_steps = scene.sky_march.light_steps;
+  const CameraMatrices m = cameraMatrices(scene);
+  const glm::dmat4 vp = m.projection * m.view;
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) v.view_projection[c * 4 + r] = static_cast<float>(vp[c][r]);
+  }
+  v.depth_range[0] = static_cast<float>(kCameraNearM);
+  v.depth_range[1] = static_cast<float>(kCameraFarM);
   return v;
+}
+
+CameraMatrices cameraMatrices(const Scene& scene) {
+  const CameraDesc& cam = scene.camera;
+  const glm::dvec3 eye(0.0, 0.0, cam.altitude_m);
+  const glm::dvec3 forward = direction((90.0 - cam.pitch_deg) * kDeg, cam.heading_deg * kDeg);
+  const glm::dvec3 right{std::sin(cam.heading_deg * kDeg), -std::cos(cam.heading_deg * kDeg), 0.0};
+  const glm::dvec3 up = glm::cross(right, forward);
+  CameraMatrices m;
+  m.view = glm::lookAt(eye, eye + forward, up);
+  m.projection = glm::perspective(cam.fov_deg * kDeg, static_cast<double>(scene.width) / scene.height,
+                                  kCameraNearM, kCameraFarM);
+  return m;
 }
 
 }  // namespace sky

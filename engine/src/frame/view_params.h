@@ -1,5 +1,7 @@
 #pragma once
 // The per-view block (std140; mirrors shaders/common/view.glsl).
+#include <glm/glm.hpp>
+
 #include "sky/scene.h"
 
 namespace sky {
@@ -16,10 +18,23 @@ struct alignas(16) GpuView {
   int primary_steps;
   int light_steps;
   float pad0;
+  float view_projection[16];  // column-major
+  float depth_range[4];       // near, far
 };
-static_assert(sizeof(GpuView) == 96);
+static_assert(sizeof(GpuView) == 96 + 64 + 16);
+
+// The camera's near and far planes for opaque geometry (terrain, host objects).
+inline constexpr double kCameraNearM = 10.0, kCameraFarM = 400e3;
 
 // Local frame at the camera: +Z up; azimuth measured from +X towards +Y.
 GpuView makeGpuView(const Scene& scene);
+
+// View and projection of the scene camera for opaque geometry, in the world frame whose origin is
+// the ground below the camera (+Z up, metres; the camera sits at (0, 0, altitude)). OpenGL clip
+// conventions, window depth in [0, 1].
+struct CameraMatrices {
+  glm::dmat4 view, projection;
+};
+CameraMatrices cameraMatrices(const Scene& scene);
 
 }  // namespace sky

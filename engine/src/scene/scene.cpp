@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -100,6 +101,16 @@ void validateScene(const Scene& s) {
   checkRange("sky.quality.sky_view_height", q.sky_view_height, 4, 4096);
   checkRange("sky.quality.sky_view_steps", q.sky_view_steps, 1, 1024);
   checkRange("sky.quality.per_pixel_steps", q.per_pixel_steps, 1, 1024);
+  checkRange("sky.quality.aerial_perspective_size", q.aerial_perspective_size, 4, 256);
+  checkRange("sky.quality.aerial_perspective_steps", q.aerial_perspective_steps, 1, 64);
+  checkRange("sky.quality.aerial_perspective_distance_m", q.aerial_perspective_distance_m, 100.0, 1e6);
+  checkRange("terrain.cells", s.terrain.cells, 1, 2048);
+  checkRange("terrain.extent_m", s.terrain.extent_m, 10.0, 1e6);
+  checkRange("terrain.height_m", s.terrain.height_m, 0.0, 1e4);
+  for (double a : s.terrain.albedo) checkRange("terrain.albedo", a, 0.0, 1.0);
+  if (s.terrain.enabled && s.camera.projection != Projection::Perspective) {
+    throw std::invalid_argument("terrain.enabled needs camera.projection perspective");
+  }
   checkRange("sun.zenith_deg", s.sun.zenith_deg, 0.0, 180.0);
   checkRange("sun.azimuth_deg", s.sun.azimuth_deg, -360.0, 360.0);
   checkRange("camera.altitude_m", s.camera.altitude_m, 0.0, 1e8);
@@ -126,7 +137,22 @@ Scene loadSceneFile(const std::string& path) {
     throw std::invalid_argument("--scene " + path + ": " + e.what());
   }
   Scene s;
-  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky", "sky_march", "exposure", "width", "height"}, "scene");
+  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky", "terrain", "sky_march", "exposure", "width", "height"},
+                "scene");
+  if (j.contains("terrain")) {
+    const auto& a = j["terrain"];
+    rejectUnknown(a, {"enabled", "cells", "extent_m", "height_m", "albedo"}, "terrain");
+    read(a, "enabled", s.terrain.enabled, "terrain");
+    read(a, "cells", s.terrain.cells, "terrain");
+    read(a, "extent_m", s.terrain.extent_m, "terrain");
+    read(a, "height_m", s.terrain.height_m, "terrain");
+    if (a.contains("albedo")) {
+      std::vector<double> v;
+      read(a, "albedo", v, "terrain");
+      if (v.size() != 3) throw std::invalid_argument("terrain.albedo must have 3 values (680, 550, 440 nm)");
+      for (int c = 0; c < 3; ++c) s.terrain.albedo[c] = v[static_cast<size_t>(c)];
+    }
+  }
   if (j.contains("atmosphere")) {
     const auto& a = j["atmosphere"];
     rejectUnknown(a, {"preset", "file"}, "atmosphere");
@@ -175,9 +201,12 @@ Scene loadSceneFile(const std::string& path) {
           {"irradiance_width", &o.irradiance_width}, {"irradiance_height", &o.irradiance_height},
           {"irradiance_steps", &o.irradiance_steps}, {"irradiance_sqrt_directions", &o.irradiance_sqrt_directions},
           {"sky_view_width", &o.sky_view_width}, {"sky_view_height", &o.sky_view_height},
-          {"sky_view_steps", &o.sky_view_steps}, {"per_pixel_steps", &o.per_pixel_steps}};
-      std::set<std::string> known;
+          {"sky_view_steps", &o.sky_view_steps}, {"per_pixel_steps", &o.per_pixel_steps},
+          {"aerial_perspective_size", &o.aerial_perspective_size},
+          {"aerial_perspective_steps", &o.aerial_perspective_steps}};
+      std::set<std::string> known{"aerial_perspective_distance_m"};
       for (const auto& [k, p] : fields) known.insert(k);
+      read(q, "aerial_perspective_distance_m", o.aerial_perspective_distance_m, "sky.quality");
       rejectUnknown(q, known, "sky.quality");
       for (const auto& [k, p] : fields) read(q, k, *p, "sky.quality");
     }

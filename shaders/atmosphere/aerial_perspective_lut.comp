@@ -1,0 +1,50 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// aerial_perspective_lut: in-scattering and transmittance from the camera to every froxel of the
+// view frustum (Hillaire 2020, section 5.5), for the atmosphere between the camera and opaque
+// geometry. x, y: the screen (texel centres), z: distance t = D_max w^2 with w texel-centred, so
+// slices crowd near the camera. Each invocation marches one column front to back.
+// Image 0: rgb in-scattered radiance (W m^-2 sr^-1 nm^-1); image 1: rgb transmittance.
+#include "../common/constants.glsl"
+#include "../common/bindings.glsl"
+#include "../common/ray_sphere.glsl"
+#include "../common/view.glsl"
+#include "atmosphere_params.glsl"
+#include "medium.glsl"
+#include "phase.glsl"
+#include "lut_mapping.glsl"
+#include "sh_basis.glsl"
+#include "sh_source.glsl"
+#include "transmittance_lookup.glsl"
+#include "multiple_scattering_lookup.glsl"
+#include "scattering_march.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rgba32f) uniform writeonly image3D inscatter_lut;
+layout(binding = 1, rgba32f) uniform writeonly image3D transmittance_lut_ap;
+layout(location = 0) uniform float max_distance;
+layout(location = 1) uniform int steps_per_slice;
+
+void main() {
+  const ivec3 size = imageSize(inscatter_lut);
+  const ivec2 column = ivec2(gl_GlobalInvocationID.xy);
+  if (column.x >= size.x || column.y >= size.y) return;
+  // The froxel column through this screen position (gl_FragCoord convention, origin bottom-left).
+  const vec2 frag = (vec2(column) + 0.5) / vec2(size.xy) * view.viewport;
+  const vec3 d = viewDirection(frag);
+  const vec3 s = view.sun_direction.xyz;
+  const float h0 = view.camera_altitude;
+  const vec3 o = vec3(0.0, 0.0, atmosphere.bottom_radius + h0);
+  MarchResult m;
+  m.radiance = vec3(0.0);
+  m.transmittance = vec3(1.0);
+  float t_prev = 0.0;
+  for (int k = 0; k < size.z; ++k) {
+    const float w = unitFromTexelCoord((float(k) + 0.5) / float(size.z), float(size.z));
+    const float t = max_distance * w * w;
+    marchSegment(o, h0, d, s, t_prev, t, steps_per_slice, m);
+    t_prev = t;
+    imageStore(inscatter_lut, ivec3(column, k), vec4(m.radiance, 1.0));
+    imageStore(transmittance_lut_ap, ivec3(column, k), vec4(m.transmittance, 1.0));
+  }
+}

@@ -1,0 +1,34 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// terrain: Lambertian ground in physical units, lit by the sun through the atmosphere
+// (transmittance LUT) and by the sky (irradiance LUT; the normal's share of the sky dome taken
+// as (1 + n.z) / 2). This is what an engine's own surface shader does with the LUTs.
+#include "../common/constants.glsl"
+#include "../common/bindings.glsl"
+#include "../common/view.glsl"
+#include "../atmosphere/atmosphere_params.glsl"
+#include "../atmosphere/lut_mapping.glsl"
+#include "../atmosphere/transmittance_lookup.glsl"
+
+layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
+layout(location = 3) uniform vec3 albedo;
+layout(location = 0) in vec3 world_position;
+layout(location = 1) in vec3 world_normal;
+layout(location = 0) out vec4 out_radiance;
+
+void main() {
+  const float R = atmosphere.bottom_radius;
+  // Planet-centred position and local up (the world origin is on the ground below the camera).
+  const vec3 p = world_position + vec3(0.0, 0.0, R);
+  const float r = length(p);
+  const vec3 up = p / r;
+  const vec3 s = view.sun_direction.xyz;
+  const float mu_s = dot(up, s);
+  const float h = max(r - R, 0.0);
+  const vec3 n = normalize(world_normal);
+  const vec3 E = atmosphere.solar_irradiance.rgb;
+  const vec3 direct = E * lookupSunTransmittance(max(r, R), mu_s) * max(dot(n, s), 0.0);
+  const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, h, mu_s, vec2(textureSize(irradiance_lut, 0)));
+  const vec3 sky = textureLod(irradiance_lut, uv, 0.0).rgb * 0.5 * (1.0 + dot(n, up));
+  out_radiance = vec4(albedo / PI * (direct + sky), 1.0);
+}
