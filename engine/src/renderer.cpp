@@ -97,6 +97,7 @@ struct Renderer::Impl {
   // Inputs of the LUTs as last built; a LUT whose key matches is not rebuilt.
   std::string atmosphere_luts_key, sky_view_key;
   bool has_scene = false;
+  HostTargets host;
 
   std::string atmosphereLutsKey() const {
     const AtmosphereQuality& q = scene.sky.quality;
@@ -117,7 +118,8 @@ struct Renderer::Impl {
     return atmosphereLutsKey() + buf;
   }
   FrameCache cache() const {
-    return {atmosphere_top_altitude_m, atmosphere_luts_key == atmosphereLutsKey(), sky_view_key == skyViewKey()};
+    return {atmosphere_top_altitude_m, atmosphere_luts_key == atmosphereLutsKey(), sky_view_key == skyViewKey(),
+            host.depth_texture != 0};
   }
   void bindLuts() const {
     glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
@@ -128,8 +130,9 @@ struct Renderer::Impl {
     glBindTextureUnit(binding::kUnitAerialTransmittance, aerial_perspective.transmittance.id());
     const RenderTarget* color = targets.find("scene_color");
     const RenderTarget* depth = targets.find("scene_depth");
-    glBindTextureUnit(binding::kUnitSceneColor, color ? color->texture.id() : 0);
-    glBindTextureUnit(binding::kUnitDepth, depth ? depth->texture.id() : 0);
+    const bool from_host = host.depth_texture != 0;
+    glBindTextureUnit(binding::kUnitSceneColor, from_host ? host.color_texture : color ? color->texture.id() : 0);
+    glBindTextureUnit(binding::kUnitDepth, from_host ? host.depth_texture : depth ? depth->texture.id() : 0);
   }
 
   Impl(Context& c, const RendererOptions& o)
@@ -188,6 +191,15 @@ void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
 }
 
 const FramePlan& Renderer::plan() const { return impl_->plan; }
+
+void Renderer::setHostTargets(const HostTargets& targets) {
+  if ((targets.color_texture == 0) != (targets.depth_texture == 0)) {
+    throw std::invalid_argument("HostTargets: give both color_texture and depth_texture, or neither");
+  }
+  impl_->host = targets;
+}
+
+CameraMatrices Renderer::camera() const { return cameraMatrices(impl_->scene); }
 
 void Renderer::invalidateLuts() {
   impl_->atmosphere_luts_key.clear();

@@ -40,6 +40,7 @@ struct FrameCache {
   double atmosphere_top_altitude_m = 60e3;  // of the scene's atmosphere (decides sky-view vs march)
   bool atmosphere_luts_valid = false;       // transmittance, multiple-scattering, irradiance LUTs
   bool sky_view_valid = false;              // sky-view LUT for this camera altitude and sun zenith
+  bool host_geometry = false;               // the host gave colour + depth of opaque geometry
 };
 
 FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache = {});

@@ -2,6 +2,8 @@
 // The renderer: turns a Scene into a frame plan and runs it. Output targets are its own
 // (RGBA32F physical radiance; RGBA8 tone-mapped when planned); a host blits or samples them.
 #include <memory>
+
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,21 @@ struct PassTime {
   double cpu_ms = 0;  // wall time of the pass after glFinish (synchronous timing only)
 };
 
+// An integrator's opaque geometry: its colour (physical radiance, the same units as the sky) and
+// depth, rendered with Renderer::camera()'s matrices at the scene's size. The sky pass shows the
+// sky where depth is 1 and the surface through aerial perspective elsewhere.
+struct HostTargets {
+  unsigned color_texture = 0;  // GL texture, RGBA16F or RGBA32F
+  unsigned depth_texture = 0;  // GL depth texture, window depth in [0, 1]
+};
+
+// World frame for opaque geometry: origin on the ground below the camera, +Z up, metres; the
+// camera sits at (0, 0, altitude). OpenGL clip conventions.
+struct CameraMatrices {
+  glm::dmat4 view, projection;
+  double near_m = 0, far_m = 0;
+};
+
 struct RendererOptions {
   std::string shader_dir;    // empty: the default shader root
   bool synchronous_timing = true;  // glFinish around passes so cpu_ms is meaningful
@@ -29,6 +46,11 @@ class Renderer {
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
+
+  // Opaque geometry of the host (both 0: none). Aerial perspective is planned only with it (or
+  // with the scene's terrain).
+  void setHostTargets(const HostTargets& targets);
+  CameraMatrices camera() const;
 
   // Validates the scene (throws std::invalid_argument naming the field) and plans the frame.
   void setScene(const Scene& scene, const OutputRequest& output = {});

@@ -65,12 +65,20 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
                            irr_dirs * q.irradiance_steps, irr_dirs * (q.irradiance_steps + 1)});
   }
   const bool camera_inside = scene.camera.altitude_m < cache.atmosphere_top_altitude_m;
+  if (cache.host_geometry && scene.camera.projection != Projection::Perspective) {
+    throw std::invalid_argument("host opaque geometry needs camera.projection perspective");
+  }
   const bool use_sky_view = scene.sky.method == SkyMethod::Lut && camera_inside;
-  const bool opaque = scene.terrain.enabled;
+  if (scene.terrain.enabled && cache.host_geometry) {
+    throw std::invalid_argument("terrain.enabled and host opaque geometry exclude each other: clear one");
+  }
+  const bool opaque = scene.terrain.enabled || cache.host_geometry;
   if (opaque) {
     const long long cells = scene.terrain.cells;
-    plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"}, {},
-                           "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth", 0, 0});
+    if (scene.terrain.enabled) {
+      plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"}, {},
+                             "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth", 0, 0});
+    }
     if (use_sky_view) {
       const long long n = q.aerial_perspective_size;
       plan.passes.push_back({"aerial_perspective_lut", "compute", {"atmosphere/aerial_perspective_lut.comp"},

@@ -62,6 +62,8 @@ CameraMatrices cameraMatrices(const Scene& scene) {
   m.view = glm::lookAt(eye, eye + forward, up);
   m.projection = glm::perspective(cam.fov_deg * kDeg, static_cast<double>(scene.width) / scene.height,
                                   kCameraNearM, kCameraFarM);
+  m.near_m = kCameraNearM;
+  m.far_m = kCameraFarM;
   return m;
 }
 

@@ -2,6 +2,7 @@
 // The per-view block (std140; mirrors shaders/common/view.glsl).
 #include <glm/glm.hpp>
 
+#include "sky/renderer.h"
 #include "sky/scene.h"
 
 namespace sky {
@@ -29,12 +30,7 @@ inline constexpr double kCameraNearM = 10.0, kCameraFarM = 400e3;
 // Local frame at the camera: +Z up; azimuth measured from +X towards +Y.
 GpuView makeGpuView(const Scene& scene);
 
-// View and projection of the scene camera for opaque geometry, in the world frame whose origin is
-// the ground below the camera (+Z up, metres; the camera sits at (0, 0, altitude)). OpenGL clip
-// conventions, window depth in [0, 1].
-struct CameraMatrices {
-  glm::dmat4 view, projection;
-};
+// View and projection of the scene camera for opaque geometry (sky/renderer.h: CameraMatrices).
 CameraMatrices cameraMatrices(const Scene& scene);
 
 }  // namespace sky

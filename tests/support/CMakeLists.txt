@@ -1,0 +1,7 @@
+# The converged all-orders CPU reference, answered for a list of queries and cached on disk in the
+# build tree: shared by the GL accuracy tests and sky-bench, so whichever runs first pays the ~35 s
+# precompute and the other reads the cache (the key hashes atmosphere, solver options, queries).
+add_library(sky_test_reference STATIC reference_cache.cpp)
+target_include_directories(sky_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sky_test_reference PUBLIC SKY_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
+target_link_libraries(sky_test_reference PUBLIC sky_ref PRIVATE sky_warnings)
