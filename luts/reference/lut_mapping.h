@@ -1,5 +1,6 @@
 #pragma once
-// The LUT parameterizations of shaders/atmosphere/lut_mapping.glsl compiled as C++ in double, so
+// The LUT parameterizations of shaders/atmosphere/lut_mapping.glsl (and the SH basis of
+// sh_basis.glsl) compiled as C++ in double, so
 // the CPU bakes and the tests address exactly the texels the GPU passes write.
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,7 @@ using std::sqrt;
 
 #define LUT_FN inline
 #include "../../shaders/atmosphere/lut_mapping.glsl"
+#include "../../shaders/atmosphere/sh_basis.glsl"
 #undef LUT_FN
 
 }  // namespace sky::ref::lut

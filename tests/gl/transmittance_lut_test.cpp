@@ -66,6 +66,12 @@ Comparison compare(const std::string& preset, const TransmittanceLutQuality& q) 
 }
 
 TEST_F(TransmittanceLutTest, MatchesTheReferenceBakeTexelByTexel) {
+  for (int segments : {1, 4}) {  // other settings, reported (2 is the default)
+    for (const char* preset : {"earth", "clear-sky-2016"}) {
+      const Comparison c = compare(preset, {256, 64, segments});
+      std::printf("%s, %d segment(s): max relative error %.2e\n", preset, segments, c.max_rel);
+    }
+  }
   for (const char* preset : {"earth", "clear-sky-2016"}) {
     const Comparison c = compare(preset, {});
     std::printf("%s: %d texel channels with T > 1e-4, max relative error %.2e\n", preset, c.compared, c.max_rel);

@@ -27,7 +27,12 @@ std::vector<std::vector<double>> referenceRadiance(const ref::Atmosphere& atm,
                                                    const std::string& name) {
   std::ostringstream key;
   key.precision(17);
-  key << ref::atmosphereToJson(atm).dump() << "|orders-all-default-grid|";
+  // The solver's resolution is part of the key, so a change of its defaults recomputes.
+  const ref::OrdersOptions opt;
+  key << ref::atmosphereToJson(atm).dump() << "|orders|" << opt.convergence << "," << opt.order_cap << ","
+      << opt.grid.n_r << "," << opt.grid.n_mu_s << "," << opt.grid.n_mu_half << "," << opt.grid.n_phi << ","
+      << opt.table_r << "," << opt.table_x << "," << opt.table_sun_u << "," << opt.transport_level_fraction << ","
+      << opt.transport_max_step_m << "," << opt.transport_gauss << "|";
   for (const ReferenceQuery& q : queries) {
     key << q.altitude_m << "," << q.sun_zenith_deg << "," << q.view_zenith_deg << "," << q.view_azimuth_deg << ";";
   }
@@ -48,8 +53,7 @@ std::vector<std::vector<double>> referenceRadiance(const ref::Atmosphere& atm,
     out.clear();
   }
   constexpr double kDeg = std::numbers::pi / 180.0;
-  ref::OrdersOptions opt;  // all orders, converged to 0.1%
-  const ref::ScatteringOrdersSolver solver(atm, opt);
+  const ref::ScatteringOrdersSolver solver(atm, opt);  // all orders, converged to 0.1%
   std::printf("reference: %d orders, precompute %.1f s, %zu queries\n", solver.report().orders,
               solver.report().precompute_seconds, queries.size());
   for (const ReferenceQuery& q : queries) {

@@ -41,7 +41,7 @@ enum class SkyMethod { Lut, PerPixel, BruteForce };
 // Quality knobs of the LUT pipeline (sizes in texels, steps per ray).
 struct AtmosphereQuality {
   int transmittance_width = 256, transmittance_height = 64;  // [4, 4096]
-  int transmittance_segments = 4;                             // Gauss-Legendre segments [1, 64]
+  int transmittance_segments = 2;                             // Gauss-Legendre segments [1, 64]
   int multiple_scattering_size = 32;                          // square [4, 256]
   // Hillaire: steps per ray and sqrt of the direction count. Directional, order 1: steps per ray
   // and azimuth samples (x 16 Gauss-Legendre cosines split at the horizon).

@@ -8,7 +8,7 @@ namespace sky {
 
 struct TransmittanceLutQuality {
   int width = 256, height = 64;  // mu x r texels
-  int segments = 4;              // Gauss-Legendre segments per smooth piece of a ray (8 nodes each)
+  int segments = 2;              // Gauss-Legendre segments per smooth piece of a ray (8 nodes each)
   bool operator==(const TransmittanceLutQuality&) const = default;
 };
 

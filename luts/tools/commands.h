@@ -1,0 +1,16 @@
+#pragma once
+// Subcommands of sky-ref. Each takes the arguments after the subcommand name (argv[0] is the
+// subcommand) and returns the process exit status.
+
+namespace sky::ref::tools {
+
+// sky-ref radiance: sky radiance in one or many directions (radiance_command.cpp).
+int runRadianceCommand(int argc, char** argv);
+// sky-ref irradiance: direct and diffuse irradiance on a horizontal plane (irradiance_command.cpp).
+int runIrradianceCommand(int argc, char** argv);
+// sky-ref slab: plane-parallel slab / semi-infinite medium by the path tracer (slab_command.cpp).
+int runSlabCommand(int argc, char** argv);
+// sky-ref lut: bake a runtime LUT (or all of them) at the GPU's texel centres (lut_command.cpp).
+int runLutCommand(int argc, char** argv);
+
+}  // namespace sky::ref::tools

@@ -1,0 +1,44 @@
+// sky-ref irradiance: direct (sun disc) and diffuse (sky) irradiance on a horizontal plane.
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "common_flags.h"
+#include "reference/scattering_orders.h"
+
+namespace sky::ref::tools {
+
+int runIrradianceCommand(int argc, char** argv) {
+  ArgParser p("irradiance",
+              "[--preset NAME | --atmosphere FILE] --altitude M --sun-zenith DEG [--wavelengths LIST] "
+              "[--orders N|all] [--out FILE]",
+              "Irradiance on a horizontal plane in W m^-2 nm^-1: direct = the sun disc through the\n"
+              "atmosphere (exact transmittance, averaged over the disc, times the cosine), diffuse =\n"
+              "the sky radiance (all included orders, --method orders) times the cosine integrated over\n"
+              "the upper hemisphere (16 x 24 Gauss-Legendre directions). Prints CSV\n"
+              "wavelength_nm,direct,diffuse.");
+  addAtmosphereFlags(p);
+  p.option("--altitude", "M", "altitude above the ground in m, [0, 1e9]", "0");
+  p.option("--sun-zenith", "DEG", "sun zenith angle in degrees, [0, 180]");
+  p.option("--method", "orders", "estimator (the path tracer has no irradiance mode)", "orders");
+  addOrdersFlags(p);
+  p.option("--out", "FILE", "write the CSV to FILE (through a temporary file renamed into place)", "stdout");
+  if (!p.parse(argc, argv)) return 0;
+  if (!p.has("--sun-zenith")) throw UsageError("--sun-zenith is required (degrees, [0, 180])");
+  const double h = p.number("--altitude", 0, 1e9, 0);
+  const double sz = p.number("--sun-zenith", 0, 180, 0);
+  p.choice("--method", {"orders"}, "orders");
+  const Atmosphere atm = atmosphereFromFlags(p);
+  const ScatteringOrdersSolver solver(atm, ordersFromFlags(p));
+  const SkyIrradiance e = solver.irradiance(h, degrees(sz));
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "wavelength_nm,direct,diffuse\n";
+  for (size_t w = 0; w < e.direct.size(); ++w)
+    csv << atm.wavelengths_nm[w] << "," << e.direct[w] << "," << e.diffuse[w] << "\n";
+  writeOutput(p.text("--out"), csv.str());
+  return 0;
+}
+
+}  // namespace sky::ref::tools
