@@ -22,4 +22,4 @@ target_compile_definitions(sky-bench PRIVATE
 add_test(NAME bench.quick
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:sky-bench> -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/bench-quick
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.cmake)
-set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 180)
+set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 300 FIXTURES_REQUIRED reference_cache)

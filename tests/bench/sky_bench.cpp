@@ -34,7 +34,7 @@
 
 #include "atmosphere/atmosphere_params.h"
 #include "cli_args.h"
-#include "reference_cache.h"
+#include "reference_queries.h"
 #include "sky/context.h"
 #include "sky/frame_plan.h"
 #include "sky/renderer.h"
@@ -66,9 +66,9 @@ constexpr int kTimeWidth = 640, kTimeHeight = 360;
 // so both hit the same reference cache file): equirect 18x36, column i at azimuth
 // 360 (i + 0.5) / 18 from the sun (i < 9: 10..170 deg, the sky is symmetric about the sun's
 // vertical plane), row j at zenith 180 (j + 0.5) / 36.
-constexpr int kGridW = 18, kGridH = 36, kGridColumns = 9;
-const double kGridAltitudes[] = {0.0, 1000.0, 10000.0};
-const double kGridSunZeniths[] = {0.0, 20.0, 40.0, 60.0, 80.0};
+constexpr int kGridW = sky::test::kAccuracyW, kGridH = sky::test::kAccuracyH, kGridColumns = sky::test::kAccuracyColumns;
+const std::vector<double>& kGridAltitudes = sky::test::kAccuracyAltitudes;
+const std::vector<double>& kGridSunZeniths = sky::test::kAccuracySunZeniths;
 const char* kReferenceName = "sky-accuracy-earth";
 
 // Accuracy target of the issue (as in the accuracy test): median <= 1%, p95 <= 3%, max <= 6%.
@@ -319,19 +319,6 @@ void timeRow(sky::Renderer& renderer, Result& res, int frames) {
   res.samples_amortized = evaluations / (static_cast<double>(kTimeWidth) * kTimeHeight);
 }
 
-std::vector<sky::test::ReferenceQuery> gridQueries() {
-  std::vector<sky::test::ReferenceQuery> q;
-  for (double alt : kGridAltitudes) {
-    for (double sun : kGridSunZeniths) {
-      for (int j = 0; j < kGridH; ++j) {
-        for (int i = 0; i < kGridColumns; ++i) {
-          q.push_back({alt, sun, 180.0 * (j + 0.5) / kGridH, 360.0 * (i + 0.5) / kGridW});
-        }
-      }
-    }
-  }
-  return q;
-}
 
 ErrorStats errorRow(sky::Renderer& renderer, const Row& row, const std::vector<std::vector<double>>& ref) {
   std::vector<double> rel, signed_rel;
@@ -588,7 +575,7 @@ int run(int argc, char** argv) {
   auto context = sky::createOffscreenContext(backend);
   const sky::ContextInfo& info = context->info();
   std::fprintf(stderr, "sky-bench: %s, %s (%s)\n", info.backend.c_str(), info.renderer.c_str(), info.version.c_str());
-  const auto ref = sky::test::referenceRadiance(sky::loadChannelAtmosphere("earth", ""), gridQueries(), kReferenceName);
+  const auto ref = sky::test::referenceRadiance(sky::loadChannelAtmosphere("earth", ""), sky::test::accuracyQueries(), kReferenceName);
 
   sky::Renderer renderer(*context);
   const std::vector<Row> rows = benchRows(quick);

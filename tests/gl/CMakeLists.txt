@@ -7,7 +7,7 @@ target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_test_reference sky_warnings GTest::gtest)
 foreach(backend egl osmesa)
   gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}."
-    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl;${backend}"
+    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl;${backend}" FIXTURES_REQUIRED reference_cache
     DISCOVERY_TIMEOUT 60)
 endforeach()
 

@@ -13,7 +13,7 @@
 #include "atmosphere/atmosphere_params.h"
 #include "gl/handles.h"
 #include "gl_test_env.h"
-#include "reference_cache.h"
+#include "reference_queries.h"
 #include "reference/geometry.h"
 #include "reference/transmittance.h"
 #include "sky/renderer.h"
@@ -44,34 +44,23 @@ struct HostSurface {
 
 TEST_F(AerialPerspectiveLutTest, InScatteringInFrontOfASurfaceMatchesTheReference) {
   const ref::Atmosphere atm = loadChannelAtmosphere("earth", "");
+  const AerialCase ac;
   Scene s;
   s.width = 33;
   s.height = 17;
-  s.camera.altitude_m = 300;
-  s.camera.heading_deg = 40;
-  s.camera.pitch_deg = 5;
-  s.sun.zenith_deg = 55;
-  s.sun.azimuth_deg = 0;
+  s.camera.altitude_m = ac.camera_altitude_m;
+  s.camera.heading_deg = ac.heading_deg;
+  s.camera.pitch_deg = ac.pitch_deg;
+  s.sun.zenith_deg = ac.sun_zenith_deg;
+  s.sun.azimuth_deg = ac.sun_azimuth_deg;
   Renderer r(glContext());
   r.setScene(s);
   const CameraMatrices cam = r.camera();
-  const double distances[] = {2000.0, 10000.0, 25000.0};
-  // The reference queries: from the camera, and from each surface point onwards.
+  const std::vector<double>& distances = kAerialDistances;
   const double view_zenith = (90.0 - s.camera.pitch_deg) * kDeg;
-  const double azimuth = (s.camera.heading_deg - s.sun.azimuth_deg) * kDeg;
-  const double R = atm.bottom_radius_m, r0 = R + s.camera.altitude_m;
-  const double mu = std::cos(view_zenith), mu_s = std::cos(s.sun.zenith_deg * kDeg);
-  const double nu = mu * mu_s + std::sin(view_zenith) * std::sin(s.sun.zenith_deg * kDeg) * std::cos(azimuth);
-  std::vector<ReferenceQuery> queries = {{s.camera.altitude_m, s.sun.zenith_deg, view_zenith / kDeg, azimuth / kDeg}};
-  for (double t : distances) {
-    const double r_t = ref::radiusAt(r0, mu, t);
-    const double mu_t = ref::muAt(r0, mu, t);
-    const double mu_s_t = (r0 * mu_s + t * nu) / r_t;
-    const double sin_v = std::sqrt(std::max(0.0, 1 - mu_t * mu_t));
-    const double sin_s = std::sqrt(std::max(0.0, 1 - mu_s_t * mu_s_t));
-    const double cos_phi = std::clamp((nu - mu_t * mu_s_t) / (sin_v * sin_s), -1.0, 1.0);
-    queries.push_back({r_t - R, std::acos(mu_s_t) / kDeg, std::acos(mu_t) / kDeg, std::acos(cos_phi) / kDeg});
-  }
+  const double r0 = atm.bottom_radius_m + s.camera.altitude_m;
+  const double mu = std::cos(view_zenith);
+  const std::vector<ReferenceQuery> queries = aerialQueries(atm, ac);
   const auto ref_radiance = referenceRadiance(atm, queries, "aerial-perspective-earth");
   for (size_t k = 0; k < 3; ++k) {
     const double t = distances[k];

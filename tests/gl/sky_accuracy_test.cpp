@@ -11,7 +11,7 @@
 
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
-#include "reference_cache.h"
+#include "reference_queries.h"
 #include "sky/renderer.h"
 
 namespace sky::test {
@@ -19,9 +19,7 @@ namespace {
 
 class SkyAccuracyTest : public GlTest {};
 
-constexpr int kW = 18, kH = 36, kColumns = 9;
-const double kAltitudes[] = {0.0, 1000.0, 10000.0};
-const double kSunZeniths[] = {0.0, 20.0, 40.0, 60.0, 80.0};
+constexpr int kW = kAccuracyW, kH = kAccuracyH, kColumns = kAccuracyColumns;
 
 struct Stats {
   double median = 0, p95 = 0, max = 0, mean_signed = 0;
@@ -37,27 +35,13 @@ Stats summarize(std::vector<double> rel, const std::vector<double>& signed_rel) 
   return s;
 }
 
-std::vector<ReferenceQuery> gridQueries() {
-  std::vector<ReferenceQuery> q;
-  for (double alt : kAltitudes) {
-    for (double sun : kSunZeniths) {
-      for (int j = 0; j < kH; ++j) {
-        for (int i = 0; i < kColumns; ++i) {
-          q.push_back({alt, sun, 180.0 * (j + 0.5) / kH, 360.0 * (i + 0.5) / kW});
-        }
-      }
-    }
-  }
-  return q;
-}
-
 // Relative errors of one model over the whole grid; prints a line per case.
 Stats measure(MultipleScatteringModel model, const std::vector<std::vector<double>>& ref) {
   Renderer renderer(glContext());
   std::vector<double> all, all_signed;
   size_t qi = 0;
-  for (double alt : kAltitudes) {
-    for (double sun : kSunZeniths) {
+  for (double alt : kAccuracyAltitudes) {
+    for (double sun : kAccuracySunZeniths) {
       Scene s;
       s.width = kW;
       s.height = kH;
@@ -96,7 +80,7 @@ Stats measure(MultipleScatteringModel model, const std::vector<std::vector<doubl
 }
 
 TEST_F(SkyAccuracyTest, LutSkyAgainstAllOrdersReference) {
-  const std::vector<ReferenceQuery> queries = gridQueries();
+  const std::vector<ReferenceQuery> queries = accuracyQueries();
   const auto ref = referenceRadiance(loadChannelAtmosphere("earth", ""), queries, "sky-accuracy-earth");
   const Stats hillaire = measure(MultipleScatteringModel::Hillaire, ref);
   const Stats directional = measure(MultipleScatteringModel::Directional, ref);

@@ -9,7 +9,7 @@
 
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
-#include "reference_cache.h"
+#include "reference_queries.h"
 #include "sky/renderer.h"
 
 namespace sky::test {
@@ -17,13 +17,9 @@ namespace {
 
 class SkyExtremesTest : public GlTest {};
 
-constexpr int kW = 36, kH = 36;
+constexpr int kW = kExtremesW, kH = kExtremesH;
 
-struct Case {
-  double altitude_m, sun_zenith_deg;
-};
-
-Image capture(Renderer& r, const Case& c, int w, int h) {
+Image capture(Renderer& r, const ExtremeCase& c, int w, int h) {
   Scene s;
   s.width = w;
   s.height = h;
@@ -36,20 +32,12 @@ Image capture(Renderer& r, const Case& c, int w, int h) {
 }
 
 TEST_F(SkyExtremesTest, TwilightAndHighCamerasAreFiniteAndReportTheirError) {
-  const std::vector<Case> cases = {{0, 90}, {0, 96}, {0, 102}, {0, 108}, {10000, 96},
-                                   {100e3, 30}, {100e3, 95}, {400e3, 60}, {36000e3, 45}};
-  std::vector<ReferenceQuery> queries;
-  for (const Case& c : cases) {
-    for (int j = 0; j < kH; ++j) {
-      for (int i = 0; i < kW / 2; ++i) {
-        queries.push_back({c.altitude_m, c.sun_zenith_deg, 180.0 * (j + 0.5) / kH, 360.0 * (i + 0.5) / kW});
-      }
-    }
-  }
+  const std::vector<ExtremeCase>& cases = kExtremeCases;
+  const std::vector<ReferenceQuery> queries = extremesQueries();
   const auto ref = referenceRadiance(loadChannelAtmosphere("earth", ""), queries, "sky-extremes-earth");
   Renderer renderer(glContext());
   size_t qi = 0;
-  for (const Case& c : cases) {
+  for (const ExtremeCase& c : cases) {
     const Image img = capture(renderer, c, kW, kH);
     for (float v : img.pixels) {
       ASSERT_TRUE(std::isfinite(v)) << "camera " << c.altitude_m << " sun " << c.sun_zenith_deg;

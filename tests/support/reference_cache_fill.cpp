@@ -1,0 +1,19 @@
+// ctest fixture reference.cache_fill: answers every reference query set of the GL tests and
+// sky-bench with one solver precompute, into the cache they read.
+#include <cstdio>
+
+#include "reference/atmosphere_file.h"
+#include "reference_queries.h"
+
+int main() {
+  try {
+    const sky::ref::Atmosphere earth = sky::ref::loadPreset("earth", {680.0, 550.0, 440.0});
+    const auto sets = sky::test::allReferenceQuerySets(earth);
+    const size_t answered = sky::test::fillReferenceCache(earth, sets);
+    std::printf("reference cache: %zu query sets, %zu answered now, the rest cached\n", sets.size(), answered);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "reference cache fill: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,70 @@
+#include "reference_queries.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "reference/geometry.h"
+
+namespace sky::test {
+namespace {
+
+std::vector<ReferenceQuery> equirectHalf(double altitude, double sun, int w, int h, int columns) {
+  std::vector<ReferenceQuery> q;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < columns; ++i) q.push_back({altitude, sun, 180.0 * (j + 0.5) / h, 360.0 * (i + 0.5) / w});
+  }
+  return q;
+}
+
+}  // namespace
+
+std::vector<ReferenceQuery> accuracyQueries() {
+  std::vector<ReferenceQuery> q;
+  for (double alt : kAccuracyAltitudes) {
+    for (double sun : kAccuracySunZeniths) {
+      const auto part = equirectHalf(alt, sun, kAccuracyW, kAccuracyH, kAccuracyColumns);
+      q.insert(q.end(), part.begin(), part.end());
+    }
+  }
+  return q;
+}
+
+std::vector<ReferenceQuery> extremesQueries() {
+  std::vector<ReferenceQuery> q;
+  for (const ExtremeCase& c : kExtremeCases) {
+    const auto part = equirectHalf(c.altitude_m, c.sun_zenith_deg, kExtremesW, kExtremesH, kExtremesW / 2);
+    q.insert(q.end(), part.begin(), part.end());
+  }
+  return q;
+}
+
+std::vector<ReferenceQuery> aerialQueries(const ref::Atmosphere& atm, const AerialCase& c) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const double view_zenith = (90.0 - c.pitch_deg) * kDeg;
+  const double azimuth = (c.heading_deg - c.sun_azimuth_deg) * kDeg;
+  const double R = atm.bottom_radius_m, r0 = R + c.camera_altitude_m;
+  const double mu = std::cos(view_zenith), mu_s = std::cos(c.sun_zenith_deg * kDeg);
+  const double nu = mu * mu_s + std::sin(view_zenith) * std::sin(c.sun_zenith_deg * kDeg) * std::cos(azimuth);
+  std::vector<ReferenceQuery> q = {{c.camera_altitude_m, c.sun_zenith_deg, view_zenith / kDeg, azimuth / kDeg}};
+  for (double t : kAerialDistances) {
+    // The point at distance t and the same ray's direction seen from there (view_ray.h: mu(t),
+    // mu_s(t) = (r mu_s + t nu) / r(t), nu constant along the ray).
+    const double r_t = ref::radiusAt(r0, mu, t);
+    const double mu_t = ref::muAt(r0, mu, t);
+    const double mu_s_t = (r0 * mu_s + t * nu) / r_t;
+    const double sin_v = std::sqrt(std::max(0.0, 1 - mu_t * mu_t));
+    const double sin_s = std::sqrt(std::max(0.0, 1 - mu_s_t * mu_s_t));
+    const double cos_phi = std::clamp((nu - mu_t * mu_s_t) / (sin_v * sin_s), -1.0, 1.0);
+    q.push_back({r_t - R, std::acos(mu_s_t) / kDeg, std::acos(mu_t) / kDeg, std::acos(cos_phi) / kDeg});
+  }
+  return q;
+}
+
+std::vector<NamedQueries> allReferenceQuerySets(const ref::Atmosphere& earth) {
+  return {{"sky-accuracy-earth", accuracyQueries()},
+          {"sky-extremes-earth", extremesQueries()},
+          {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})}};
+}
+
+}  // namespace sky::test
