@@ -34,4 +34,8 @@ class Args {
 
 std::string helpText(const std::string& usage, const std::vector<FlagSpec>& specs);
 
+// Runs a tool's main body: usage errors (UsageError, std::invalid_argument: bad flags and scene
+// fields) exit 2 with "tool: message", any other failure exits 1 with "tool: error: message".
+int runTool(const char* tool, int (*body)(int, char**), int argc, char** argv);
+
 }  // namespace sky::cli
