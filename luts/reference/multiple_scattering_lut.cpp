@@ -6,10 +6,19 @@
 #include <stdexcept>
 
 #include "gauss_legendre.h"
+#include "lut_file.h"
 #include "lut_mapping.h"
 #include "parallel.h"
 
 namespace sky::ref {
+
+std::vector<std::string> multipleScatteringChannelNames(const std::vector<double>& wavelengths_nm) {
+  static const char* lm[kShCoefficients] = {"Y00", "Y10", "Y11", "Y20", "Y21", "Y22", "Y30", "Y31", "Y32", "Y33"};
+  std::vector<std::string> names;
+  for (const char* k : lm)
+    for (const std::string& c : wavelengthChannelNames(wavelengths_nm, std::string(k) + ".")) names.push_back(c);
+  return names;
+}
 
 LutImage bakeMultipleScatteringLut(const ScatteringOrdersSolver& solver, int size, const ShQuadrature& quad) {
   if (quad.cosines_per_side < 1 || quad.azimuths < 1)

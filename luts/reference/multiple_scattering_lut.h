@@ -11,6 +11,9 @@
 // Quadrature, as the GPU's but finer: cos(theta) by Gauss-Legendre on each side of the horizon's
 // cosine mu_h = -sqrt(r^2 - Rg^2)/r (the field jumps there, sky to ground), phi by
 // Gauss-Legendre on [0, pi] (the field is even in phi: the half circle counts twice).
+#include <string>
+#include <vector>
+
 #include "scattering_orders.h"
 #include "transmittance_lut.h"
 
@@ -25,6 +28,10 @@ struct ShQuadrature {
 
 // A size x size LUT with kShCoefficients * wavelengths channels; channel k * nw + w holds c_k at
 // wavelength w (nw = the atmosphere's wavelength count).
+// The EXR channel names of that layout: "Y00.680nm", "Y10.680nm", ..., "Y33.440nm" (Ylm: band l,
+// order m of the basis; k runs (0,0) (1,0) (1,1) (2,0) ... (3,3)).
+std::vector<std::string> multipleScatteringChannelNames(const std::vector<double>& wavelengths_nm);
+
 LutImage bakeMultipleScatteringLut(const ScatteringOrdersSolver& solver, int size, const ShQuadrature& quadrature = {});
 
 }  // namespace sky::ref

@@ -68,6 +68,14 @@ struct Job {
     LutSize size = defaultSize(name);
     size.width = static_cast<int>(p.integer("--width", 1, 8192, size.width));
     size.height = static_cast<int>(p.integer("--height", 1, 8192, size.height));
+    // Flags are checked before the solver's precompute (a minute), which is not part of the bake time.
+    if (name == "multiple_scattering" && size.width != size.height)
+      throw UsageError("--width and --height must be equal for multiple_scattering (a square LUT)");
+    if (name == "sky_view" && !(p.number("--altitude", 0, 1e9, 100.0) < atm.top_radius_m - atm.bottom_radius_m))
+      throw UsageError("--altitude: the sky-view LUT needs a camera inside the atmosphere, [0, " +
+                       fmt(atm.top_radius_m - atm.bottom_radius_m) + ") m");
+    p.number("--sun-zenith", 0, 180, 60.0);
+    if (name != "transmittance") orders();
     const auto t0 = std::chrono::steady_clock::now();
     LutAttributes attr = {{"lut", name}, {"atmosphere", atm.name}};
     std::vector<std::string> channels = wavelengthChannelNames(atm.wavelengths_nm);
@@ -77,17 +85,11 @@ struct Job {
       attr.push_back({"mapping", "transmittanceRMuFromUv"});
       attr.push_back({"units", "1 (transmittance to the top)"});
     } else if (name == "multiple_scattering") {
-      if (size.width != size.height)
-        throw UsageError("--width and --height must be equal for multiple_scattering (a square LUT)");
       ShQuadrature q;
       q.cosines_per_side = static_cast<int>(p.integer("--cosines", 1, 256, q.cosines_per_side));
       q.azimuths = static_cast<int>(p.integer("--azimuths", 1, 512, q.azimuths));
       img = bakeMultipleScatteringLut(orders(), size.width, q);
-      channels.clear();
-      const char* lm[kShCoefficients] = {"Y00", "Y10", "Y11", "Y20", "Y21", "Y22", "Y30", "Y31", "Y32", "Y33"};
-      for (int k = 0; k < kShCoefficients; ++k)
-        for (const std::string& c : wavelengthChannelNames(atm.wavelengths_nm, std::string(lm[k]) + "."))
-          channels.push_back(c);
+      channels = multipleScatteringChannelNames(atm.wavelengths_nm);
       attr.push_back({"mapping", "multipleScatteringHMuSFromUv; channels Ylm.<wavelength>: shBasis k = 0..9"});
       attr.push_back({"units", "sr^-1 nm^0 per unit solar irradiance: c_k = int L Y_k dw / E_sun"});
       attr.push_back({"quadrature", std::to_string(q.cosines_per_side) + " cosines per side of the horizon x " +

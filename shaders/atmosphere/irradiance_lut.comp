@@ -32,13 +32,6 @@ void main() {
   const float h = h_mu_s.x, mu_s = h_mu_s.y;
   const vec3 o = vec3(0.0, 0.0, Rg + h);
   const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
-#if SKY_MS_DIRECTIONAL
-  // The directional LUT holds the SH of the sky radiance of all orders at this (h, mu_s): the
-  // irradiance is its clamped-cosine convolution at the up direction; no march needed.
-  const vec2 uv_ms = multipleScatteringUvFromHMuS(Rg, Rt, h, mu_s, vec2(textureSize(multiple_scattering_lut, 0).xy));
-  imageStore(irradiance_lut, texel, vec4(atmosphere.solar_irradiance.rgb * shIrradianceUp(multiple_scattering_lut, uv_ms), 1.0));
-  return;
-#endif
   const int n = sqrt_directions;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < n * n; ++i) {

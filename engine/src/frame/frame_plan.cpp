@@ -60,10 +60,10 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
                            ms_dirs * q.multiple_scattering_steps +
                                (directional ? (q.multiple_scattering_orders - 1) * ms_higher : 0),
                            ms_dirs * (q.multiple_scattering_steps + 1)});
-    // The directional model's irradiance is the stored field's clamped-cosine convolution: no march.
-    const long long irr_dirs = directional ? 0 : 1LL * q.irradiance_sqrt_directions * q.irradiance_sqrt_directions;
-    plan.passes.push_back({"irradiance_lut", "compute", {"atmosphere/irradiance_lut.comp"}, {ms_define},
-                           why + (directional ? " (from the directional field, no march)" : ""),
+    // Marched for both models: the directional field's clamped-cosine convolution was measured
+    // 33-136% too high at 20-40 km (light from below dominates there; 10 SH cannot separate it).
+    const long long irr_dirs = 1LL * q.irradiance_sqrt_directions * q.irradiance_sqrt_directions;
+    plan.passes.push_back({"irradiance_lut", "compute", {"atmosphere/irradiance_lut.comp"}, {ms_define}, why,
                            irr_dirs * q.irradiance_steps, irr_dirs * (q.irradiance_steps + 1)});
   }
   const bool camera_inside = scene.camera.altitude_m < cache.atmosphere_top_altitude_m;
