@@ -25,7 +25,7 @@ set_tests_properties(cli.exit_status PROPERTIES LABELS "cli")
 add_executable(sky_cli_tests cli_render_test.cpp)
 target_link_libraries(sky_cli_tests PRIVATE sky::engine sky_warnings GTest::gtest_main)
 target_compile_definitions(sky_cli_tests PRIVATE SKY_RENDER_EXE="$<TARGET_FILE:sky-render>")
-gtest_discover_tests(sky_cli_tests PROPERTIES LABELS "cli;gl" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sky_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
 
 # sky-demo opens a real GLFW window under Xvfb, renders a few frames and writes a screenshot.
 find_program(XVFB_RUN xvfb-run)

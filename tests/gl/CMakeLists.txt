@@ -1,5 +1,7 @@
 # GL tests: one binary, run once per backend (one backend per process). The backend comes from
-# SKY_TEST_BACKEND; any GL error during a test fails it.
+# SKY_TEST_BACKEND (egl, osmesa, or egl-device: EGL forced onto its device platform); any GL error
+# during a test fails it. Property values here must not be lists: gtest_discover_tests splits
+# them into separate arguments.
 file(GLOB SKY_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The reference cache (SKY_REFERENCE_CACHE_DIR) comes with sky_test_reference (tests/support).
 add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
@@ -7,13 +9,13 @@ target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_test_reference sky_warnings GTest::gtest)
 foreach(backend egl osmesa)
   gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}."
-    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl;${backend}" FIXTURES_REQUIRED reference_cache
+    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" FIXTURES_REQUIRED reference_cache
     DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # The EGL device platform, the fallback when surfaceless is missing, forced on.
 gtest_discover_tests(sky_gl_tests TEST_PREFIX "egl-device." TEST_FILTER "ContextTest.*:FloatTargetTest.*"
-  PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=egl;SKY_EGL_PLATFORM=device" LABELS "gl;egl" DISCOVERY_TIMEOUT 60)
+  PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=egl-device" LABELS "gl" DISCOVERY_TIMEOUT 60)
 
 # Shader lint, part 1: glslangValidator on every stage file (includes resolved with -l).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

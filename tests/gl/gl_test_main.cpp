@@ -11,7 +11,12 @@ std::unique_ptr<Context> g_context;
 
 Backend testBackend() {
   const char* b = std::getenv("SKY_TEST_BACKEND");
-  return parseBackend(b && *b ? b : "egl");
+  const std::string name = b && *b ? b : "egl";
+  if (name == "egl-device") {
+    ::setenv("SKY_EGL_PLATFORM", "device", 1);  // read by the EGL backend
+    return Backend::Egl;
+  }
+  return parseBackend(name);
 }
 
 Context& glContext() {
