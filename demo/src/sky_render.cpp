@@ -155,7 +155,8 @@ int run(int argc, char** argv) {
   // its own; the timed frames then hold only what a steady frame runs (or, with --rebuild-luts,
   // the LUT builds too).
   double first_frame_ms = 0;
-  for (const sky::PassTime& t : renderer.renderFrame()) first_frame_ms += t.cpu_ms;
+  const std::vector<sky::PassTime> warmup = renderer.renderFrame();
+  for (const sky::PassTime& t : warmup) first_frame_ms += t.cpu_ms;
 
   std::map<std::string, std::vector<double>> gpu, cpu;
   std::vector<std::string> order;
@@ -171,6 +172,9 @@ int run(int argc, char** argv) {
   std::printf("sky-render: %s, %s (%s), %dx%d, median of %d frame(s) after a warm-up frame of %.1f ms\n",
               info.backend.c_str(), info.renderer.c_str(), info.version.c_str(), scene.width, scene.height,
               frames, first_frame_ms);
+  std::printf("  warm-up frame (compiles shaders, builds the LUTs it needs):\n");
+  for (const sky::PassTime& t : warmup) std::printf("    pass %-24s wall %9.3f ms\n", t.name.c_str(), t.cpu_ms);
+  std::printf("  steady frames:\n");
   nlohmann::json passes = nlohmann::json::array();
   for (const std::string& name : order) {
     const double g = median(gpu[name]), c = median(cpu[name]);
@@ -192,6 +196,11 @@ int run(int argc, char** argv) {
         {"renderer", info.renderer}, {"gl_version", info.version}, {"backend", info.backend},
         {"width", scene.width}, {"height", scene.height}, {"frames", frames},
         {"warmup_frame_wall_ms", first_frame_ms},
+        {"warmup_passes", [&] {
+           nlohmann::json w = nlohmann::json::array();
+           for (const sky::PassTime& t : warmup) w.push_back({{"name", t.name}, {"wall_ms", t.cpu_ms}});
+           return w;
+         }()},
         {"method", sky::skyMethodName(scene.sky.method)},
         {"plan", nlohmann::json::parse(renderer.plan().toJson())["passes"]}, {"passes", passes}};
     const std::string path = args.str("--stats");
