@@ -1,6 +1,7 @@
 #include "sky/renderer.h"
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "atmosphere/aerial_perspective_lut.h"
@@ -172,22 +173,37 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
 
 void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
   validateScene(scene);
-  // The atmosphere definition is re-read only when it changes.
+  Impl& m = *impl_;
+  // Plan first, upload after: a refused scene leaves the renderer as it was.
   const std::string key = scene.atmosphere.preset + "|" + scene.atmosphere.file;
-  if (key != impl_->loaded_atmosphere) {
-    const ref::Atmosphere atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
-    const GpuAtmosphere gpu = toGpuAtmosphere(atm);
-    glNamedBufferSubData(impl_->atmosphere_block.id(), 0, sizeof gpu, &gpu);
-    impl_->loaded_atmosphere = key;
-    impl_->atmosphere_top_altitude_m = atm.top_radius_m - atm.bottom_radius_m;
+  std::optional<ref::Atmosphere> atm;  // re-read only when the atmosphere changes
+  if (key != m.loaded_atmosphere) atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
+  const Scene previous_scene = m.scene;
+  const OutputRequest previous_output = m.output;
+  const std::string previous_key = m.loaded_atmosphere;
+  const double previous_top = m.atmosphere_top_altitude_m;
+  m.scene = scene;
+  m.output = output;
+  if (atm) {
+    m.loaded_atmosphere = key;
+    m.atmosphere_top_altitude_m = atm->top_radius_m - atm->bottom_radius_m;
+  }
+  try {
+    FramePlan plan = planFrame(scene, output, m.cache());
+    checkDriverLimits(plan, m.context.info());
+    const GpuAtmosphere gpu = atm ? toGpuAtmosphere(*atm) : GpuAtmosphere{};
+    m.plan = std::move(plan);
+    if (atm) glNamedBufferSubData(m.atmosphere_block.id(), 0, sizeof gpu, &gpu);
+  } catch (...) {
+    m.scene = previous_scene;
+    m.output = previous_output;
+    m.loaded_atmosphere = previous_key;
+    m.atmosphere_top_altitude_m = previous_top;
+    throw;
   }
   const GpuView view = makeGpuView(scene);
-  glNamedBufferSubData(impl_->view_block.id(), 0, sizeof view, &view);
-  impl_->scene = scene;
-  impl_->output = output;
-  impl_->plan = planFrame(scene, output, impl_->cache());
-  checkDriverLimits(impl_->plan, impl_->context.info());
-  impl_->has_scene = true;
+  glNamedBufferSubData(m.view_block.id(), 0, sizeof view, &view);
+  m.has_scene = true;
 }
 
 const FramePlan& Renderer::plan() const { return impl_->plan; }
