@@ -120,13 +120,8 @@ int run(int argc, char** argv) {
     std::cout << sky::cli::helpText(kUsage, kFlags);
     return 0;
   }
-  const sky::Backend backend = args.has("--backend") ? [&] {
-    try {
-      return sky::parseBackend(args.str("--backend"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }() : sky::Backend::Egl;
+  // parseBackend's std::invalid_argument names the flag; runTool turns it into exit status 2.
+  const sky::Backend backend = args.has("--backend") ? sky::parseBackend(args.str("--backend")) : sky::Backend::Egl;
   const sky::Scene scene = sceneFromArgs(args);
   const std::vector<std::string> outs = args.all("--out");
   bool want_png = false;

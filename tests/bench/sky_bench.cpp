@@ -557,13 +557,8 @@ int run(int argc, char** argv) {
     return 0;
   }
   sky::Backend backend = sky::Backend::Egl;
-  if (args.has("--backend")) {
-    try {
-      backend = sky::parseBackend(args.str("--backend"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }
+  // parseBackend's std::invalid_argument names the flag; runTool turns it into exit status 2.
+  if (args.has("--backend")) backend = sky::parseBackend(args.str("--backend"));
   const bool quick = args.has("--quick");
   const std::string out = args.has("--out") ? args.str("--out") : SKY_BENCH_DEFAULT_OUT;
   const std::string plot =
