@@ -12,4 +12,4 @@ target_compile_definitions(sky_ref PUBLIC SKY_REF_DATA_DIR="${CMAKE_CURRENT_SOUR
 
 file(GLOB SKY_REF_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 add_executable(sky-ref ${SKY_REF_TOOL_SOURCES})
-target_link_libraries(sky-ref PRIVATE sky_ref sky_warnings)
+target_link_libraries(sky-ref PRIVATE sky_ref sky_scene sky_warnings)
