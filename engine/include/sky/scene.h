@@ -89,6 +89,50 @@ struct ExposureDesc {
   double ev100 = 14.0;  // exposure value at ISO 100; scale = 1 / (1.2 * 2^EV100) on luminance
 };
 
+// Volumetric clouds (docs/clouds.md, the model both the GPU passes and the CPU reference follow;
+// section 7 lists these fields). Lengths in metres, angles nowhere.
+enum class CloudPhase { TwoLobeHg, Droplet };
+enum class CloudPass { Fragment, Compute };
+
+struct CloudQuality {
+  int steps = 64;                 // view-ray march steps [1, 1024]
+  int light_steps = 6;            // sun light-march steps [0, 64]
+  bool shadow_map = false;        // sun light from a cloud shadow map instead of the light march
+  int shadow_map_size = 256;      // [16, 4096]
+  double resolution_scale = 1.0;  // cloud target size / image size, (0, 1]
+  bool reprojection = false;      // march 1 of reprojection_pixels per frame
+  int reprojection_pixels = 16;   // 1, 4 or 16
+  CloudPass pass = CloudPass::Fragment;
+  bool operator==(const CloudQuality&) const = default;
+};
+
+struct CloudsDesc {
+  bool enabled = false;  // a scene without clouds plans no cloud pass
+  double bottom_m = 1500, top_m = 4000;  // layer, 0 <= bottom < top <= 30000, below the atmosphere top
+  double coverage = 0.5;                 // [0, 1]: 0 clear, 0.5 the noise itself, 1 overcast
+  double cloud_type = 0.8, type_variation = 0.5;  // [0, 1]: 0 stratus ... 1 cumulus
+  double extinction_per_m = 0.04;        // sigma_t at density 1, [0, 1]
+  double albedo = 0.999;                 // single-scattering albedo [0, 1]
+  double weather_period_m = 40000;       // weather map tile [1000, 1e6]
+  double base_scale_m = 6000;            // [100, 1e5]
+  double detail_scale_m = 600;           // [10, 1e4]
+  double detail_strength = 0.3;          // [0, 0.9]
+  double curl_distortion_m = 150;        // [0, 1e4]
+  double offset_m[2] = {0, 0};           // |x| <= 1e7
+  double wind_mps[2] = {10, 0};          // |w| <= 200
+  double time_s = 0;                     // [0, 1e7]
+  int seed = 0;                          // [0, 65535]
+  CloudPhase phase = CloudPhase::TwoLobeHg;
+  double g_forward = 0.8, g_back = -0.3;  // [-0.9999, 0.9999]
+  double forward_weight = 0.7;            // [0, 1]
+  double droplet_diameter_um = 20;        // [5, 50]
+  bool ambient = true;
+  int ms_octaves = 1;                    // [1, 8]; 1 = single scattering
+  double ms_attenuation = 0.5, ms_contribution = 0.5, ms_eccentricity = 0.5;  // Wrenninge a, b, c in (0, 1]
+  bool powder = false;
+  CloudQuality quality;
+};
+
 struct Scene {
   AtmosphereDesc atmosphere;
   SunDesc sun;
@@ -97,10 +141,14 @@ struct Scene {
   TerrainDesc terrain;
   SkyMarchQuality sky_march;
   ExposureDesc exposure;
+  CloudsDesc clouds;
   int width = 640, height = 360;  // [1, 8192]
 };
 
 void validateScene(const Scene& scene);
+// The checks that need the atmosphere: clouds.top_m below its top (altitude of the top above
+// the ground, m). validateScene cannot make them; the renderer and sky-ref call this too.
+void validateSceneAgainstAtmosphere(const Scene& scene, double atmosphere_top_altitude_m);
 // Reads a JSON scene file; missing fields keep their defaults, unknown fields are an error.
 Scene loadSceneFile(const std::string& path);
 std::string projectionName(Projection p);
@@ -109,5 +157,9 @@ SkyMethod parseSkyMethod(const std::string& name);  // lut|per_pixel|brute_force
 std::string multipleScatteringName(MultipleScatteringModel m);
 MultipleScatteringModel parseMultipleScattering(const std::string& name);  // hillaire|directional
 Projection parseProjection(const std::string& name);  // perspective|equirect
+std::string cloudPhaseName(CloudPhase p);
+CloudPhase parseCloudPhase(const std::string& name);  // two_lobe_hg|droplet
+std::string cloudPassName(CloudPass p);
+CloudPass parseCloudPass(const std::string& name);  // fragment|compute
 
 }  // namespace sky

@@ -27,6 +27,70 @@ void checkRange(const char* field, int v, int lo, int hi) {
   }
 }
 
+// For ranges open at the low end, (lo, hi].
+void checkRangeOpenLow(const char* field, double v, double lo, double hi) {
+  if (!std::isfinite(v) || v <= lo || v > hi) {
+    std::ostringstream s;
+    s << field << " must be in (" << lo << ", " << hi << "] (got " << v << ")";
+    throw std::invalid_argument(s.str());
+  }
+}
+
+void validateClouds(const CloudsDesc& c) {
+  checkRange("clouds.bottom_m", c.bottom_m, 0.0, 30000.0);
+  checkRange("clouds.top_m", c.top_m, 0.0, 30000.0);
+  if (!(c.bottom_m < c.top_m)) {
+    std::ostringstream s;
+    s << "clouds.bottom_m must be below clouds.top_m (got " << c.bottom_m << " >= " << c.top_m << ")";
+    throw std::invalid_argument(s.str());
+  }
+  checkRange("clouds.coverage", c.coverage, 0.0, 1.0);
+  checkRange("clouds.cloud_type", c.cloud_type, 0.0, 1.0);
+  checkRange("clouds.type_variation", c.type_variation, 0.0, 1.0);
+  checkRange("clouds.extinction_per_m", c.extinction_per_m, 0.0, 1.0);
+  checkRange("clouds.albedo", c.albedo, 0.0, 1.0);
+  checkRange("clouds.weather_period_m", c.weather_period_m, 1000.0, 1e6);
+  checkRange("clouds.base_scale_m", c.base_scale_m, 100.0, 1e5);
+  checkRange("clouds.detail_scale_m", c.detail_scale_m, 10.0, 1e4);
+  checkRange("clouds.detail_strength", c.detail_strength, 0.0, 0.9);
+  checkRange("clouds.curl_distortion_m", c.curl_distortion_m, 0.0, 1e4);
+  for (double v : c.offset_m) checkRange("clouds.offset_m", v, -1e7, 1e7);
+  for (double v : c.wind_mps) checkRange("clouds.wind_mps", v, -200.0, 200.0);
+  checkRange("clouds.time_s", c.time_s, 0.0, 1e7);
+  checkRange("clouds.seed", c.seed, 0, 65535);
+  checkRange("clouds.g_forward", c.g_forward, -0.9999, 0.9999);
+  checkRange("clouds.g_back", c.g_back, -0.9999, 0.9999);
+  checkRange("clouds.forward_weight", c.forward_weight, 0.0, 1.0);
+  checkRange("clouds.droplet_diameter_um", c.droplet_diameter_um, 5.0, 50.0);
+  checkRange("clouds.ms_octaves", c.ms_octaves, 1, 8);
+  checkRangeOpenLow("clouds.ms_attenuation", c.ms_attenuation, 0.0, 1.0);
+  checkRangeOpenLow("clouds.ms_contribution", c.ms_contribution, 0.0, 1.0);
+  checkRangeOpenLow("clouds.ms_eccentricity", c.ms_eccentricity, 0.0, 1.0);
+  const CloudQuality& q = c.quality;
+  checkRange("clouds.quality.steps", q.steps, 1, 1024);
+  checkRange("clouds.quality.light_steps", q.light_steps, 0, 64);
+  checkRange("clouds.quality.shadow_map_size", q.shadow_map_size, 16, 4096);
+  checkRangeOpenLow("clouds.quality.resolution_scale", q.resolution_scale, 0.0, 1.0);
+  if (q.reprojection_pixels != 1 && q.reprojection_pixels != 4 && q.reprojection_pixels != 16) {
+    throw std::invalid_argument("clouds.quality.reprojection_pixels must be 1, 4 or 16 (got " +
+                                std::to_string(q.reprojection_pixels) + ")");
+  }
+}
+
+// Reads a 2-vector field.
+void readPair(const nlohmann::json& j, const char* key, double (&out)[2], const std::string& where) {
+  if (!j.contains(key)) return;
+  std::vector<double> v;
+  try {
+    v = j.at(key).get<std::vector<double>>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(where + "." + key + " has the wrong type");
+  }
+  if (v.size() != 2) throw std::invalid_argument(where + "." + key + " must have 2 values (x, y)");
+  out[0] = v[0];
+  out[1] = v[1];
+}
+
 // Reads j[key] into out when present; rejects keys the scene format does not have.
 template <typename T>
 void read(const nlohmann::json& j, const char* key, T& out, const std::string& where) {
@@ -43,6 +107,53 @@ void rejectUnknown(const nlohmann::json& j, const std::set<std::string>& known, 
   for (const auto& [k, v] : j.items()) {
     (void)v;
     if (!known.count(k)) throw std::invalid_argument("unknown field " + where + "." + k);
+  }
+}
+
+void readClouds(const nlohmann::json& a, CloudsDesc& c) {
+  rejectUnknown(a,
+                {"enabled", "bottom_m", "top_m", "coverage", "cloud_type", "type_variation", "extinction_per_m",
+                 "albedo", "weather_period_m", "base_scale_m", "detail_scale_m", "detail_strength",
+                 "curl_distortion_m", "offset_m", "wind_mps", "time_s", "seed", "phase", "g_forward", "g_back",
+                 "forward_weight", "droplet_diameter_um", "ambient", "ms_octaves", "ms_attenuation",
+                 "ms_contribution", "ms_eccentricity", "powder", "quality"},
+                "clouds");
+  const std::pair<const char*, double*> numbers[] = {
+      {"bottom_m", &c.bottom_m}, {"top_m", &c.top_m}, {"coverage", &c.coverage}, {"cloud_type", &c.cloud_type},
+      {"type_variation", &c.type_variation}, {"extinction_per_m", &c.extinction_per_m}, {"albedo", &c.albedo},
+      {"weather_period_m", &c.weather_period_m}, {"base_scale_m", &c.base_scale_m},
+      {"detail_scale_m", &c.detail_scale_m}, {"detail_strength", &c.detail_strength},
+      {"curl_distortion_m", &c.curl_distortion_m}, {"time_s", &c.time_s}, {"g_forward", &c.g_forward},
+      {"g_back", &c.g_back}, {"forward_weight", &c.forward_weight}, {"droplet_diameter_um", &c.droplet_diameter_um},
+      {"ms_attenuation", &c.ms_attenuation}, {"ms_contribution", &c.ms_contribution},
+      {"ms_eccentricity", &c.ms_eccentricity}};
+  for (const auto& [k, p] : numbers) read(a, k, *p, "clouds");
+  read(a, "enabled", c.enabled, "clouds");
+  read(a, "seed", c.seed, "clouds");
+  read(a, "ambient", c.ambient, "clouds");
+  read(a, "ms_octaves", c.ms_octaves, "clouds");
+  read(a, "powder", c.powder, "clouds");
+  readPair(a, "offset_m", c.offset_m, "clouds");
+  readPair(a, "wind_mps", c.wind_mps, "clouds");
+  std::string phase = cloudPhaseName(c.phase);
+  read(a, "phase", phase, "clouds");
+  c.phase = parseCloudPhase(phase);
+  if (a.contains("quality")) {
+    const auto& q = a["quality"];
+    rejectUnknown(q, {"steps", "light_steps", "shadow_map", "shadow_map_size", "resolution_scale", "reprojection",
+                      "reprojection_pixels", "pass"},
+                  "clouds.quality");
+    CloudQuality& o = c.quality;
+    read(q, "steps", o.steps, "clouds.quality");
+    read(q, "light_steps", o.light_steps, "clouds.quality");
+    read(q, "shadow_map", o.shadow_map, "clouds.quality");
+    read(q, "shadow_map_size", o.shadow_map_size, "clouds.quality");
+    read(q, "resolution_scale", o.resolution_scale, "clouds.quality");
+    read(q, "reprojection", o.reprojection, "clouds.quality");
+    read(q, "reprojection_pixels", o.reprojection_pixels, "clouds.quality");
+    std::string pass = cloudPassName(o.pass);
+    read(q, "pass", pass, "clouds.quality");
+    o.pass = parseCloudPass(pass);
   }
 }
 
@@ -82,7 +193,33 @@ MultipleScatteringModel parseMultipleScattering(const std::string& name) {
   throw std::invalid_argument("sky.multiple_scattering must be hillaire|directional (got '" + name + "')");
 }
 
+std::string cloudPhaseName(CloudPhase p) { return p == CloudPhase::Droplet ? "droplet" : "two_lobe_hg"; }
+
+CloudPhase parseCloudPhase(const std::string& name) {
+  if (name == "two_lobe_hg") return CloudPhase::TwoLobeHg;
+  if (name == "droplet") return CloudPhase::Droplet;
+  throw std::invalid_argument("clouds.phase must be two_lobe_hg|droplet (got '" + name + "')");
+}
+
+std::string cloudPassName(CloudPass p) { return p == CloudPass::Compute ? "compute" : "fragment"; }
+
+CloudPass parseCloudPass(const std::string& name) {
+  if (name == "fragment") return CloudPass::Fragment;
+  if (name == "compute") return CloudPass::Compute;
+  throw std::invalid_argument("clouds.quality.pass must be fragment|compute (got '" + name + "')");
+}
+
+void validateSceneAgainstAtmosphere(const Scene& s, double atmosphere_top_altitude_m) {
+  if (s.clouds.enabled && !(s.clouds.top_m < atmosphere_top_altitude_m)) {
+    std::ostringstream m;
+    m << "clouds.top_m must be below the atmosphere's top at " << atmosphere_top_altitude_m << " m (got "
+      << s.clouds.top_m << ")";
+    throw std::invalid_argument(m.str());
+  }
+}
+
 void validateScene(const Scene& s) {
+  validateClouds(s.clouds);
   const AtmosphereQuality& q = s.sky.quality;
   checkRange("sky.quality.transmittance_width", q.transmittance_width, 4, 4096);
   checkRange("sky.quality.transmittance_height", q.transmittance_height, 4, 4096);
@@ -137,7 +274,8 @@ Scene loadSceneFile(const std::string& path) {
     throw std::invalid_argument("--scene " + path + ": " + e.what());
   }
   Scene s;
-  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky", "terrain", "sky_march", "exposure", "width", "height"},
+  rejectUnknown(j, {"atmosphere", "sun", "camera", "sky", "terrain", "sky_march", "exposure", "clouds", "width",
+                    "height"},
                 "scene");
   if (j.contains("terrain")) {
     const auto& a = j["terrain"];
@@ -222,6 +360,7 @@ Scene loadSceneFile(const std::string& path) {
     rejectUnknown(a, {"ev100"}, "exposure");
     read(a, "ev100", s.exposure.ev100, "exposure");
   }
+  if (j.contains("clouds")) readClouds(j["clouds"], s.clouds);
   read(j, "width", s.width, "scene");
   read(j, "height", s.height, "scene");
   // A relative atmosphere file is relative to the scene file.
