@@ -6,25 +6,9 @@
 #include <stdexcept>
 
 #include "lut_mapping.h"
-#include "medium.h"
 #include "parallel.h"
-#include "view_ray.h"
 
 namespace sky::ref {
-
-Spectrum inScatteredRadiance(const ScatteringOrdersSolver& solver, const ViewQuery& q) {
-  const Atmosphere& atm = solver.atmosphere();
-  Spectrum L = solver.radiance(q).radiance;
-  const ViewRay ray = makeViewRay(atm, q);
-  if (!ray.in_atmosphere || !ray.hits_ground) return L;
-  std::vector<double> total;
-  viewRayNodes(atm, ray, RayNodeOptions{}, total);  // the total column is exact whatever the nodes
-  const Spectrum tau = opticalDepthFromColumns(atm, total);
-  const double mu_s_g = std::clamp((ray.r * ray.mu_s + ray.length * ray.nu) / atm.bottom_radius_m, -1.0, 1.0);
-  const Spectrum ground = solver.radiance({0.0, std::acos(mu_s_g), std::numbers::pi, 0.0}).radiance;
-  for (size_t w = 0; w < L.size(); ++w) L[w] -= std::exp(-tau[w]) * ground[w];
-  return L;
-}
 
 LutImage bakeSkyViewLut(const ScatteringOrdersSolver& solver, int width, int height, double altitude_m,
                         double sun_zenith) {
@@ -40,7 +24,7 @@ LutImage bakeSkyViewLut(const ScatteringOrdersSolver& solver, int width, int hei
     const lut::vec2 uv((x + 0.5) / width, (y + 0.5) / height);
     const lut::vec2 theta_phi = lut::skyViewZenithAzimuthFromUv(atm.bottom_radius_m, r0, uv, size);
     const ViewQuery q{altitude_m, sun_zenith, std::clamp(theta_phi.x, 0.0, std::numbers::pi), theta_phi.y};
-    const Spectrum L = inScatteredRadiance(solver, q);
+    const Spectrum L = solver.radiance(q).radiance;
     for (size_t w = 0; w < nw; ++w) img.values[i * nw + w] = L[w];
   });
   return img;

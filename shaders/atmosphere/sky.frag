@@ -40,6 +40,9 @@ layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
 layout(location = 0) uniform int march_steps;
 layout(location = 1) uniform int draw_sun_disc;
 layout(location = 0) out vec4 out_radiance;
+layout(location = 0) flat in vec3 sun_log_t_lower;  // sky.vert
+layout(location = 1) flat in vec3 sun_log_t_upper;
+layout(location = 2) flat in vec2 sun_mu_edges;
 
 const vec3 LIMB_DARKENING_EXPONENT = vec3(-0.023) + 0.292 / vec3(0.680, 0.550, 0.440);
 
@@ -60,6 +63,13 @@ vec3 sunDisc(vec3 d, vec3 s) {
   const vec3 k = LIMB_DARKENING_EXPONENT;
   // int_disc mu^k dOmega = pi alpha^2 * 2 / (k + 2) (small disc).
   return atmosphere.solar_irradiance.rgb * (k + 2.0) / (2.0 * PI * alpha * alpha) * pow(vec3(mu_limb), k);
+}
+
+// The camera's transmittance to the top towards a sun-disc pixel whose view cosine is mu.
+vec3 sunViewTransmittance(float mu) {
+  const float span = sun_mu_edges.y - sun_mu_edges.x;
+  const float f = span > 0.0 ? clamp((mu - sun_mu_edges.x) / span, 0.0, 1.0) : 1.0;
+  return exp(mix(sun_log_t_lower, sun_log_t_upper, f));
 }
 
 void main() {
@@ -109,8 +119,8 @@ void main() {
   bool hits_ground = false;
   float D = 0.0;
   if (in_atmosphere) {
-    D = viewRayLength(r0, h0, mu, hits_ground);
 #if SKY_PER_PIXEL_MARCH
+    D = viewRayLength(r0, h0, mu, hits_ground);
     if (t_surface >= 0.0 && t_surface - t_entry < D) {  // the march ends on the opaque surface
       D = max(t_surface - t_entry, 0.0);
       hits_ground = false;
@@ -119,12 +129,16 @@ void main() {
     radiance = m.radiance;
     transmittance = m.transmittance;
 #else
+    // The LUT holds the ground too (sky_view_lut.comp); below the horizon's cosine the ray ends
+    // on the planet and no sun disc shows.
+    hits_ground = mu < -sqrt(max(1.0 - (R / r0) * (R / r0), 0.0));
     radiance = lookupSkyView(d);
-    transmittance = hits_ground ? lookupTransmittanceAlong(r0, mu, D, true) : lookupTransmittanceToTop(r0, mu);
+    if (!hits_ground && draw_sun_disc != 0) radiance += sunViewTransmittance(d.z) * sunDisc(d, s);
 #endif
   }
+#if SKY_PER_PIXEL_MARCH
   if (t_surface >= 0.0) {
-    radiance += transmittance * surface;  // SKY_PER_PIXEL_MARCH with opaque geometry
+    radiance += transmittance * surface;
   } else if (hits_ground) {
     const vec3 n = normalize(o + D * d);
     const float mu_g = dot(n, s);
@@ -134,5 +148,6 @@ void main() {
   } else if (draw_sun_disc != 0) {
     radiance += transmittance * sunDisc(d, s);
   }
+#endif
   out_radiance = vec4(radiance, 1.0);
 }

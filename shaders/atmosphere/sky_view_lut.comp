@@ -2,8 +2,12 @@
 #extension GL_GOOGLE_include_directive : enable
 // sky_view_lut (Hillaire 2020, section 5.3): in-scattered radiance towards the camera for every
 // view direction, at the camera's altitude and sun zenith; azimuth relative to the sun
-// (lut_mapping.glsl). Valid for cameras inside the atmosphere. rgb = radiance, W m^-2 sr^-1 nm^-1
-// (no sun disc, no ground reflection: the sky pass adds those).
+// (lut_mapping.glsl). Valid for cameras inside the atmosphere. rgb = radiance, W m^-2 sr^-1 nm^-1:
+// in-scattering plus, for rays that end on the planet, the Lambertian ground's reflection of
+// sun and sky seen through the ray's transmittance (no sun disc: the sky pass adds it). The
+// ground is a function of the view direction alone for a given camera altitude and sun, so it
+// belongs here: the sky pass then costs one LUT fetch per pixel (on llvmpipe, which executes both
+// sides of a branch, the ground's four fetches cost as much as the sky itself).
 #include "../common/constants.glsl"
 #include "../common/bindings.glsl"
 #include "../common/ray_sphere.glsl"
@@ -20,6 +24,7 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba32f) uniform writeonly image2D sky_view_lut;
+layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
 layout(location = 0) uniform int ray_steps;
 
 void main() {
@@ -39,5 +44,16 @@ void main() {
   bool hits_ground;
   const float D = viewRayLength(r0, h0, mu, hits_ground);
   const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, ray_steps);
-  imageStore(sky_view_lut, texel, vec4(m.radiance, 1.0));
+  vec3 radiance = m.radiance;
+  if (hits_ground) {
+    // L_ground = rho / pi (E_sun T_sun(mu_g) max(mu_g, 0) + E_sky(0, mu_g)), mu_g the sun's
+    // cosine at the ground point.
+    const vec3 n = normalize(vec3(0.0, 0.0, r0) + D * d);
+    const float mu_g = dot(n, s);
+    const vec2 uv = irradianceUvFromHMuS(Rg, atmosphere.top_radius, 0.0, mu_g, vec2(textureSize(irradiance_lut, 0)));
+    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(Rg, mu_g) * max(mu_g, 0.0) +
+                   textureLod(irradiance_lut, uv, 0.0).rgb;
+    radiance += lookupTransmittanceAlong(r0, mu, D, true) * atmosphere.ground_albedo.rgb / PI * E;
+  }
+  imageStore(sky_view_lut, texel, vec4(radiance, 1.0));
 }

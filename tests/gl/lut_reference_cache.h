@@ -94,7 +94,7 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
   const AtmosphereQuality& q = spec.gpu;
   std::ostringstream key;
   key.precision(17);
-  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v1|orders-all-default-grid-query-4gl-0.5H|ms " << q.multiple_scattering_size
+  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v2|orders-all-default-grid-query-4gl-0.5H|ms " << q.multiple_scattering_size
       << " quad " << spec.ms_quadrature.cosines_per_side << "x" << spec.ms_quadrature.azimuths << "|irr "
       << q.irradiance_width << "x" << q.irradiance_height << "|sky " << q.sky_view_width << "x" << q.sky_view_height;
   for (const SkyViewCase& c : spec.sky_views) key << ";" << c.altitude_m << "," << c.sun_zenith_deg;

@@ -1,5 +1,5 @@
 // sky_view_lut: the GPU's in-scattered radiance towards the camera per view direction
-// (sky_view_lut.comp: no sun disc, no ground reflection) against the CPU bake
+// (sky_view_lut.comp: no sun disc; the ground seen through the ray) against the CPU bake
 // (luts/reference/sky_view_lut.h: the converged orders solver's radiance minus T x the ground's
 // radiance, exact) at the same texels (skyViewZenithAzimuthFromUv in both), for three cameras and
 // suns: day near the ground, low sun at 1 km, and twilight at 10 km (sun below its horizon).
@@ -104,38 +104,6 @@ TEST_F(SkyViewLutTest, MatchesTheReferenceBakeTexelByTexel) {
     EXPECT_LT(s.max, limit.max) << "case " << i;
     EXPECT_LT(low_abs, limit.low_abs) << "case " << i;
   }
-}
-
-// The bake's ground subtraction (L_in = radiance - T x the nadir radiance at the ground point) is
-// exact: at order 1, where in-scattering does not depend on the ground, it must equal the
-// single scattering of the same atmosphere with a black ground, ray by ray. No precompute needed.
-TEST(SkyViewLutBake, GroundSubtractionLeavesExactlyTheInScattering) {
-  ref::Atmosphere atm = loadChannelAtmosphere("earth", "");
-  ref::OrdersOptions one;
-  one.max_orders = 1;
-  const ref::ScatteringOrdersSolver solver(atm, one);
-  ref::Atmosphere black = atm;
-  for (double& a : black.ground_albedo) a = 0.0;
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
-  int ground_rays = 0;
-  for (double alt : {0.0, 1000.0, 10000.0}) {
-    for (double sun : {30.0, 92.0}) {
-      for (double vz : {89.0, 90.5, 95.0, 180.0}) {
-        for (double az : {0.0, 180.0}) {
-          const ref::ViewQuery q{alt, sun * kDeg, vz * kDeg, az * kDeg};
-          const ref::Spectrum got = ref::inScatteredRadiance(solver, q);
-          const ref::Spectrum want = ref::singleScattering(black, q).radiance;
-          const ref::Spectrum with_ground = solver.radiance(q).radiance;
-          for (size_t w = 0; w < got.size(); ++w) {
-            EXPECT_NEAR(got[w], want[w], 1e-9 * std::max(with_ground[w], 1e-12))
-                << "alt " << alt << " sun " << sun << " view zenith " << vz << " azimuth " << az;
-          }
-          if (with_ground[1] > want[1] * (1 + 1e-6)) ++ground_rays;
-        }
-      }
-    }
-  }
-  EXPECT_GE(ground_rays, 12) << "the cases must include rays whose radiance has a ground term";
 }
 
 }  // namespace

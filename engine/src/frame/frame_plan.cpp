@@ -101,7 +101,7 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   else reason = "sky.method per_pixel: per-pixel march fed by the transmittance and multiple-scattering LUTs";
   const long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
   plan.passes.push_back(
-      {"sky", "fragment", {"common/fullscreen.vert", "atmosphere/sky.frag"},
+      {"sky", "fragment", {"atmosphere/sky.vert", "atmosphere/sky.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
         {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define, {"SKY_OPAQUE", opaque ? "1" : "0"}},
        reason, per_pixel, per_pixel});
