@@ -41,29 +41,6 @@ const char* kModels[] = {"directional", "hillaire"};
 void glfwError(int code, const char* message) { std::fprintf(stderr, "sky-demo: GLFW %d: %s\n", code, message); }
 void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
-// Quality levels: LUT sizes and step counts, measured in docs/bench (error against cost).
-sky::AtmosphereQuality qualityLevel(int level) {
-  sky::AtmosphereQuality q;
-  if (level == 0) {
-    q.multiple_scattering_size = 16;
-    q.multiple_scattering_orders = 2;
-    q.sky_view_width = 96;
-    q.sky_view_height = 54;
-    q.sky_view_steps = 16;
-    q.per_pixel_steps = 16;
-  } else if (level == 2) {
-    q.multiple_scattering_size = 64;
-    q.multiple_scattering_steps = 40;
-    q.multiple_scattering_sqrt_directions = 8;
-    q.multiple_scattering_orders = 4;
-    q.sky_view_width = 256;
-    q.sky_view_height = 144;
-    q.sky_view_steps = 48;
-    q.per_pixel_steps = 64;
-  }
-  return q;
-}
-
 struct Ui {
   float sun_zenith = 60, sun_azimuth = 0, altitude_m = 100, heading = 30, pitch = 10, fov = 70, ev100 = 14;
   int preset = 0, quality = 1, method = 0, model = 0;
@@ -227,7 +204,7 @@ int run(int argc, char** argv) {
       scene.sky.sun_disc = ui.sun_disc;
       scene.sky.method = sky::parseSkyMethod(kMethods[ui.method]);
       scene.sky.multiple_scattering = sky::parseMultipleScattering(kModels[ui.model]);
-      scene.sky.quality = qualityLevel(ui.quality);
+      scene.sky.quality = sky::atmosphereQualityLevel(kQualities[ui.quality]);
       renderer.setScene(scene, sky::OutputRequest{true});
       times = renderer.renderFrame();
       renderer.blitTonemapped(0, fb_w, fb_h);

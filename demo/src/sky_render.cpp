@@ -40,6 +40,7 @@ const std::vector<FlagSpec> kFlags = {
     {"--rebuild-luts", false, false, "rebuild every LUT in each timed frame (to time the LUT passes)"},
     {"--method", true, false, "sky method: lut|per_pixel|brute_force (default lut)"},
     {"--multiple-scattering", true, false, "LUT pipeline's model: hillaire|directional (default directional)"},
+    {"--quality", true, false, "LUT quality level: low|default|high (docs/bench; default: the scene's)"},
     {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
     {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
     {"--plan", false, false, "print the frame plan and exit without rendering"},
@@ -89,6 +90,13 @@ sky::Scene sceneFromArgs(const sky::cli::Args& args) {
     } catch (const std::invalid_argument&) {
       throw UsageError("--multiple-scattering must be hillaire|directional (got '" +
                        args.str("--multiple-scattering") + "')");
+    }
+  }
+  if (args.has("--quality")) {
+    try {
+      s.sky.quality = sky::atmosphereQualityLevel(args.str("--quality"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--quality must be low|default|high (got '" + args.str("--quality") + "')");
     }
   }
   if (args.has("--method")) {

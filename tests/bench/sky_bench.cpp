@@ -121,29 +121,8 @@ ErrorStats summarize(std::vector<double> rel, const std::vector<double>& signed_
 // ---------------------------------------------------------------------------------------------
 // Rows
 
-sky::AtmosphereQuality lowQuality() {
-  sky::AtmosphereQuality q;
-  q.transmittance_width = 64, q.transmittance_height = 16, q.transmittance_segments = 2;
-  q.multiple_scattering_size = 16, q.multiple_scattering_steps = 12, q.multiple_scattering_sqrt_directions = 4;
-  q.multiple_scattering_orders = 2, q.multiple_scattering_higher_steps = 8;
-  q.multiple_scattering_higher_sqrt_directions = 2;
-  q.irradiance_width = 32, q.irradiance_height = 8, q.irradiance_steps = 8, q.irradiance_sqrt_directions = 4;
-  q.sky_view_width = 96, q.sky_view_height = 54, q.sky_view_steps = 15;
-  q.per_pixel_steps = 16;
-  return q;
-}
-
-sky::AtmosphereQuality highQuality() {
-  sky::AtmosphereQuality q;
-  q.transmittance_width = 512, q.transmittance_height = 128, q.transmittance_segments = 8;
-  q.multiple_scattering_size = 64, q.multiple_scattering_steps = 48, q.multiple_scattering_sqrt_directions = 12;
-  q.multiple_scattering_orders = 5, q.multiple_scattering_higher_steps = 32;
-  q.multiple_scattering_higher_sqrt_directions = 8;
-  q.irradiance_width = 128, q.irradiance_height = 32, q.irradiance_steps = 32, q.irradiance_sqrt_directions = 16;
-  q.sky_view_width = 384, q.sky_view_height = 216, q.sky_view_steps = 60;
-  q.per_pixel_steps = 64;
-  return q;
-}
+sky::AtmosphereQuality lowQuality() { return sky::atmosphereQualityLevel("low"); }
+sky::AtmosphereQuality highQuality() { return sky::atmosphereQualityLevel("high"); }
 
 Row lutRow(sky::MultipleScatteringModel model, const std::string& family, const std::string& knob,
            const std::string& id, const sky::AtmosphereQuality& q) {

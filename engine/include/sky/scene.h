@@ -62,6 +62,14 @@ struct AtmosphereQuality {
   bool operator==(const AtmosphereQuality&) const = default;
 };
 
+// Named quality levels of the LUT pipeline, measured in docs/bench (error against cost):
+//  low:     meets the accuracy target (median/p95/max <= 1/3/6%) and the llvmpipe speed targets
+//           (all atmosphere LUTs < 50 ms, per-view LUT + sky pass < 15 ms at 640x360);
+//  default: the AtmosphereQuality defaults, about twice as accurate, ~10x the LUT cost;
+//  high:    finer everywhere, for references and captures.
+// A scene file's sky.quality_level sets every knob; knobs given beside it override it.
+AtmosphereQuality atmosphereQualityLevel(const std::string& level);  // low|default|high
+
 // Multiple scattering (orders >= 2) of the LUT pipeline.
 //  hillaire:    Hillaire 2020: isotropic second order, geometric series for the rest.
 //  directional: the second order from the SH (degree <= 3) of the order-1 radiance with the true

@@ -264,6 +264,32 @@ void validateScene(const Scene& s) {
   }
 }
 
+AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
+  AtmosphereQuality q;
+  if (level == "default") return q;
+  if (level == "low") {
+    q.transmittance_width = 64, q.transmittance_height = 16, q.transmittance_segments = 2;
+    q.multiple_scattering_size = 16, q.multiple_scattering_steps = 12, q.multiple_scattering_sqrt_directions = 4;
+    q.multiple_scattering_orders = 2, q.multiple_scattering_higher_steps = 8;
+    q.multiple_scattering_higher_sqrt_directions = 2;
+    q.irradiance_width = 32, q.irradiance_height = 8, q.irradiance_steps = 8, q.irradiance_sqrt_directions = 4;
+    q.sky_view_width = 96, q.sky_view_height = 54, q.sky_view_steps = 15;
+    q.per_pixel_steps = 16;
+    return q;
+  }
+  if (level == "high") {
+    q.transmittance_width = 512, q.transmittance_height = 128, q.transmittance_segments = 8;
+    q.multiple_scattering_size = 64, q.multiple_scattering_steps = 48, q.multiple_scattering_sqrt_directions = 12;
+    q.multiple_scattering_orders = 5, q.multiple_scattering_higher_steps = 32;
+    q.multiple_scattering_higher_sqrt_directions = 8;
+    q.irradiance_width = 128, q.irradiance_height = 32, q.irradiance_steps = 32, q.irradiance_sqrt_directions = 16;
+    q.sky_view_width = 384, q.sky_view_height = 216, q.sky_view_steps = 60;
+    q.per_pixel_steps = 64;
+    return q;
+  }
+  throw std::invalid_argument("sky.quality_level must be low|default|high (got '" + level + "')");
+}
+
 Scene loadSceneFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("--scene: cannot read " + path);
@@ -316,7 +342,12 @@ Scene loadSceneFile(const std::string& path) {
   }
   if (j.contains("sky")) {
     const auto& a = j["sky"];
-    rejectUnknown(a, {"method", "multiple_scattering", "sun_disc", "quality"}, "sky");
+    rejectUnknown(a, {"method", "multiple_scattering", "sun_disc", "quality_level", "quality"}, "sky");
+    if (a.contains("quality_level")) {
+      std::string level;
+      read(a, "quality_level", level, "sky");
+      s.sky.quality = atmosphereQualityLevel(level);
+    }
     std::string ms = multipleScatteringName(s.sky.multiple_scattering);
     read(a, "multiple_scattering", ms, "sky");
     s.sky.multiple_scattering = parseMultipleScattering(ms);
