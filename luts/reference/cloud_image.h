@@ -1,0 +1,111 @@
+#pragma once
+// Reference images of the cloud layer alone (docs/clouds.md section 6): per pixel the
+// in-scattered radiance L_c (W m^-2 sr^-1 nm^-1 at the atmosphere's wavelengths) and the view-ray
+// transmittance T_c, with standard errors. The camera and pixel directions follow the GPU
+// (shaders/common/view.glsl, engine/src/frame/view_params.cpp): camera at (0, 0, altitude) of the
+// world frame, image row 0 at the top, rays through pixel centres.
+//
+// Sun: a point source, E_sun(lambda) T_atm(x -> sun) with T_atm the exact atmosphere
+// transmittance (transmittanceToSpace, 0 where the planet hides the sun).
+//
+// The view ray's optical depth tau(t) is integrated deterministically (cloud_tracking.h,
+// 2-point Gauss-Legendre sub-steps of step_m, stopped at tau_stop): T_c = exp(-tau_total), and
+// its standard error is reported as 0 (the quadrature error is measured by step halving in the
+// tests). The first scattering point is sampled from the normalised collision density
+// sigma_t e^-tau / (1 - T_c), stratified: sample k of N has u = (k + xi) / N in the CDF, i.e.
+// tau* = -ln(1 - u (1 - T_c)), so
+//   L_c = (1 - T_c) E_u[ albedo F(x(tau*)) ],   F = p(theta) E_sun T_atm(x) T_c(x -> sun) (+ ...).
+//
+// Mode single (the checked one): orders = 1, sun only (the scene's `ambient` is ignored), with
+// T_c(x -> sun) by the same deterministic quadrature: the only randomness is the jitter xi, and
+// the standard error is the conservative paired-strata estimate
+//   SE^2 = sum over pairs (X_2m - X_2m+1)^2 / N^2      (X_k = (1 - T_c) albedo F_k).
+// Mode full: unbiased path tracing of all orders from that first vertex on: next-event
+// estimation to the sun with ratio-tracked shadow rays at every collision, phase sampling,
+// delta-tracked free flights, Russian roulette on the throughput (no depth cap; with albedo 1 a
+// path ends by leaving the vertically bounded layer), and with `ambient` the isotropic sky
+// radiance L_amb = E_up(h_mid, mu_s) / pi collected by paths whose escape ray does not hit the
+// ground (i.e. that leave the layer through its top); nothing from below. SE: the standard
+// error of the mean over the N samples (conservative: the first vertex is stratified).
+//
+// Any majorant violation (sigma_t > sigma_maj at a tentative collision or quadrature node)
+// makes renderCloudImage throw std::runtime_error after the image, naming the count.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "atmosphere.h"
+#include "cloud_field.h"
+#include "cloud_tracking.h"
+
+namespace sky::ref {
+
+struct CloudCamera {
+  double altitude_m = 100;   // above the ground
+  bool equirect = false;     // false: perspective
+  double heading_deg = 30;   // azimuth of the view axis, from +X towards +Y
+  double pitch_deg = 10;     // elevation of the view axis
+  double fov_deg = 70;       // vertical field of view (perspective)
+  int width = 160, height = 90;
+};
+
+struct CloudSun {
+  double zenith_deg = 60;
+  double azimuth_deg = 0;  // from +X towards +Y
+};
+
+// Unit direction of pixel (i, j), j = 0 the top row, through the pixel centre:
+//   perspective: normalize(forward + x right + y up), x = (2 (i + 0.5) / W - 1) tan(fov/2) W/H,
+//                y = (1 - 2 (j + 0.5) / H) tan(fov/2), forward from (heading, pitch),
+//                right = (sin heading, -cos heading, 0), up = right x forward;
+//   equirect:    azimuth sun_azimuth + 2 pi (i + 0.5) / W, zenith pi (j + 0.5) / H.
+Vec3 cloudPixelDirection(const CloudCamera& cam, const CloudSun& sun, int i, int j);
+Vec3 cloudSunDirection(const CloudSun& sun);
+
+enum class CloudImageMode { Single, Full };
+
+struct CloudImageOptions {
+  CloudImageMode mode = CloudImageMode::Single;
+  int spp = 64;               // samples (strata) per pixel, [2, 1e7]
+  std::uint64_t seed = 1;
+  int threads = 0;            // 0: all cores
+  double step_m = 2.5;        // quadrature sub-step of the view and sun rays
+  double tau_stop = 40;       // optical depth beyond which a ray counts as dark (e^-40 = 4e-18)
+  TrackingOptions tracking;
+  double rr_throughput = 0.1; // full: roulette on the path throughput below this
+  // Full mode with ambient: L_amb per wavelength; unset: computed by cloudAmbientRadiance.
+  std::optional<Spectrum> ambient_radiance;
+  bool progress = false;      // progress lines on stderr
+};
+
+struct CloudImage {
+  int width = 0, height = 0;
+  std::vector<double> wavelengths_nm;
+  std::vector<double> radiance, radiance_se;  // ((j * width + i) * wavelengths + w)
+  std::vector<double> transmittance;          // T_c per pixel, j * width + i (SE 0: quadrature)
+  Spectrum ambient_radiance;                  // L_amb used (empty: none)
+  TrackingStats stats;
+  double seconds = 0;
+  std::int64_t paths = 0;
+  std::int64_t scattering_events = 0;
+};
+
+// L_amb = E_up(h_mid, sun zenith) / pi: the diffuse sky irradiance on a horizontal plane at the
+// layer's mid altitude from the converged orders solver (scattering_orders.h).
+Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, double sun_zenith_deg, int threads);
+
+// Throws std::invalid_argument on bad options (field and range named) and std::runtime_error
+// on a majorant violation.
+CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, const CloudCamera& camera,
+                            const CloudSun& sun, const CloudImageOptions& options);
+
+// One pixel's estimate (the image is made of these; tests call it for single rays).
+struct CloudPixel {
+  Spectrum radiance, radiance_se;
+  double transmittance = 1;
+};
+CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const Vec3& origin, const Vec3& direction,
+                          const Vec3& sun_direction, const CloudImageOptions& options, const Spectrum& ambient,
+                          std::uint64_t stream, TrackingStats& stats, std::int64_t& scattering_events);
+
+}  // namespace sky::ref
