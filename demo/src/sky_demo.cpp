@@ -1,7 +1,8 @@
 // sky-demo: the interactive window. GLFW gives a 4.5 core context that the engine wraps as a
 // host context; Dear ImGui shows the scene controls and the per-pass times.
-// Camera: right mouse drag looks around, W/S/A/D move horizontally (speed grows with altitude),
-// Q/E down/up, PageUp/PageDown multiply the altitude. Arrows move the sun. F12 writes a
+// Camera: right mouse drag looks around, W/S fly forward/back along the heading (the clouds move
+// past: the world is re-centred under the camera, so flying shifts clouds.offset_m), A/D turn,
+// Q/E down/up (speed grows with altitude), PageUp/PageDown multiply the altitude. Arrows move the sun. F12 writes a
 // screenshot (the physical EXR, the tone-mapped PNG, and the window with its UI), Esc quits.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -46,7 +47,49 @@ struct Ui {
   int preset = 0, quality = 1, method = 0, model = 0;
   bool sun_disc = true;
   bool auto_ev = true;
+  // Clouds: the flight position (cloud-field metres) and whether time runs.
+  double fly_x = 0, fly_y = 0;
+  bool animate_clouds = true;
+  int cloud_pass = 0;
 };
+
+const char* kCloudPasses[] = {"fragment", "compute"};
+const char* kCloudPhases[] = {"two_lobe_hg", "droplet"};
+
+// The cloud controls; they edit the scene's CloudsDesc in place.
+void cloudControls(Ui& ui, sky::CloudsDesc& c) {
+  if (!ImGui::CollapsingHeader("clouds", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::Checkbox("enabled", &c.enabled);
+  if (!c.enabled) return;
+  auto slider = [](const char* label, double& v, float lo, float hi, const char* fmt, bool log = false) {
+    float f = static_cast<float>(v);
+    if (ImGui::SliderFloat(label, &f, lo, hi, fmt, log ? ImGuiSliderFlags_Logarithmic : 0)) v = f;
+  };
+  slider("coverage", c.coverage, 0.0f, 1.0f, "%.2f");
+  slider("cloud type", c.cloud_type, 0.0f, 1.0f, "%.2f");
+  slider("extinction", c.extinction_per_m, 0.001f, 1.0f, "%.3f /m", true);
+  slider("albedo", c.albedo, 0.9f, 1.0f, "%.4f");
+  slider("layer bottom", c.bottom_m, 0.0f, 10000.0f, "%.0f m");
+  slider("layer top", c.top_m, 100.0f, 15000.0f, "%.0f m");
+  slider("wind x", c.wind_mps[0], -50.0f, 50.0f, "%.1f m/s");
+  slider("wind y", c.wind_mps[1], -50.0f, 50.0f, "%.1f m/s");
+  ImGui::Checkbox("time runs", &ui.animate_clouds);
+  int phase = static_cast<int>(c.phase);
+  ImGui::Combo("phase", &phase, kCloudPhases, IM_ARRAYSIZE(kCloudPhases));
+  c.phase = static_cast<sky::CloudPhase>(phase);
+  if (c.phase == sky::CloudPhase::Droplet) slider("droplet diameter", c.droplet_diameter_um, 5.0f, 50.0f, "%.1f um");
+  ImGui::SliderInt("ms octaves", &c.ms_octaves, 1, 8);
+  ImGui::Checkbox("powder", &c.powder);
+  ImGui::Checkbox("ambient", &c.ambient);
+  ImGui::SliderInt("steps", &c.quality.steps, 8, 256);
+  ImGui::SliderInt("light steps", &c.quality.light_steps, 0, 16);
+  ImGui::Checkbox("shadow map", &c.quality.shadow_map);
+  ImGui::Checkbox("reprojection (1 of 16 pixels per frame)", &c.quality.reprojection);
+  slider("resolution scale", c.quality.resolution_scale, 0.25f, 1.0f, "%.2f");
+  ImGui::Combo("cloud pass", &ui.cloud_pass, kCloudPasses, IM_ARRAYSIZE(kCloudPasses));
+  c.quality.pass = ui.cloud_pass == 0 ? sky::CloudPass::Fragment : sky::CloudPass::Compute;
+  if (c.top_m <= c.bottom_m) c.top_m = c.bottom_m + 100.0;
+}
 
 // Auto exposure for a physical sky: EV100 from the altitude and sun, roughly matching the
 // "sunny 16" rule at noon and opening up through twilight; an explicit slider overrides it.
@@ -90,6 +133,12 @@ void moveCamera(GLFWwindow* window, Ui& ui, float dt) {
   if (glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) ui.altitude_m -= speed;
   if (glfwGetKey(window, GLFW_KEY_PAGE_UP) == GLFW_PRESS) ui.altitude_m *= 1.05f;
   if (glfwGetKey(window, GLFW_KEY_PAGE_DOWN) == GLFW_PRESS) ui.altitude_m /= 1.05f;
+  // Forward along the heading, in the planet's local frame (azimuth from +X towards +Y).
+  const double heading = ui.heading * 3.14159265358979 / 180.0;
+  const double forward = (glfwGetKey(window, GLFW_KEY_W) == GLFW_PRESS ? 1.0 : 0.0) -
+                         (glfwGetKey(window, GLFW_KEY_S) == GLFW_PRESS ? 1.0 : 0.0);
+  ui.fly_x += forward * 2.0 * speed * std::cos(heading);
+  ui.fly_y += forward * 2.0 * speed * std::sin(heading);
   if (glfwGetKey(window, GLFW_KEY_A) == GLFW_PRESS) ui.heading += 40.0f * dt;
   if (glfwGetKey(window, GLFW_KEY_D) == GLFW_PRESS) ui.heading -= 40.0f * dt;
   if (glfwGetKey(window, GLFW_KEY_LEFT) == GLFW_PRESS) ui.sun_azimuth -= 30.0f * dt;
@@ -141,6 +190,9 @@ int run(int argc, char** argv) {
     ui.heading = static_cast<float>(scene.camera.heading_deg);
     ui.pitch = static_cast<float>(scene.camera.pitch_deg);
     ui.fov = static_cast<float>(scene.camera.fov_deg);
+    ui.fly_x = scene.clouds.offset_m[0];
+    ui.fly_y = scene.clouds.offset_m[1];
+    ui.cloud_pass = scene.clouds.quality.pass == sky::CloudPass::Compute ? 1 : 0;
     std::vector<sky::PassTime> times;
     double last = glfwGetTime();
     double last_x = 0, last_y = 0;
@@ -178,6 +230,7 @@ int run(int argc, char** argv) {
       ImGui::Combo("method", &ui.method, kMethods, IM_ARRAYSIZE(kMethods));
       ImGui::Combo("multiple scattering", &ui.model, kModels, IM_ARRAYSIZE(kModels));
       ImGui::Combo("quality", &ui.quality, kQualities, IM_ARRAYSIZE(kQualities));
+      cloudControls(ui, scene.clouds);
       ImGui::Separator();
       ImGui::Text("%s", context->info().renderer.c_str());
       double total = 0;
@@ -205,6 +258,9 @@ int run(int argc, char** argv) {
       scene.sky.method = sky::parseSkyMethod(kMethods[ui.method]);
       scene.sky.multiple_scattering = sky::parseMultipleScattering(kModels[ui.model]);
       scene.sky.quality = sky::atmosphereQualityLevel(kQualities[ui.quality]);
+      scene.clouds.offset_m[0] = std::clamp(ui.fly_x, -1e7, 1e7);
+      scene.clouds.offset_m[1] = std::clamp(ui.fly_y, -1e7, 1e7);
+      if (ui.animate_clouds) scene.clouds.time_s = std::fmod(scene.clouds.time_s + dt, 1e7);
       renderer.setScene(scene, sky::OutputRequest{true});
       times = renderer.renderFrame();
       renderer.blitTonemapped(0, fb_w, fb_h);
