@@ -13,6 +13,9 @@
 #include "atmosphere/sky_pass.h"
 #include "atmosphere/sky_view_lut.h"
 #include "atmosphere/transmittance_lut.h"
+#include "clouds/cloud_march.h"
+#include "clouds/cloud_noise.h"
+#include "clouds/cloud_params.h"
 #include "frame/bindings.h"
 #include "frame/pass_context.h"
 #include "frame/render_targets.h"
@@ -54,27 +57,28 @@ class GlStateGuard {
   GLboolean blend_ = GL_FALSE, depth_ = GL_FALSE;
 };
 
-Image readTarget(const RenderTarget& t, int channels) {
+Image readTexture(GLuint texture, int width, int height, int channels) {
   Image img;
-  img.width = t.width;
-  img.height = t.height;
+  img.width = width;
+  img.height = height;
   img.channels = channels;
-  std::vector<float> rgba(static_cast<size_t>(t.width) * t.height * 4);
+  std::vector<float> rgba(static_cast<size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTextureImage(t.texture.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(rgba.size() * sizeof(float)),
-                    rgba.data());
+  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(rgba.size() * sizeof(float)), rgba.data());
   // GL rows run bottom to top; images here run top to bottom.
-  img.pixels.resize(static_cast<size_t>(t.width) * t.height * channels);
-  for (int y = 0; y < t.height; ++y) {
-    const size_t src_row = static_cast<size_t>(t.height - 1 - y) * t.width;
-    for (int x = 0; x < t.width; ++x) {
+  img.pixels.resize(static_cast<size_t>(width) * height * channels);
+  for (int y = 0; y < height; ++y) {
+    const size_t src_row = static_cast<size_t>(height - 1 - y) * width;
+    for (int x = 0; x < width; ++x) {
       for (int c = 0; c < channels; ++c) {
-        img.pixels[(static_cast<size_t>(y) * t.width + x) * channels + c] = rgba[(src_row + x) * 4 + c];
+        img.pixels[(static_cast<size_t>(y) * width + x) * channels + c] = rgba[(src_row + x) * 4 + c];
       }
     }
   }
   return img;
 }
+
+Image readTarget(const RenderTarget& t, int channels) { return readTexture(t.texture.id(), t.width, t.height, channels); }
 
 }  // namespace
 
@@ -87,6 +91,9 @@ struct Renderer::Impl {
   gl::Buffer atmosphere_block = gl::createBuffer();
   gl::Buffer view_block = gl::createBuffer();
   gl::Buffer post_block = gl::createBuffer();
+  gl::Buffer cloud_block = gl::createBuffer();
+  CloudVolumes cloud_volumes;
+  CloudTargets cloud_targets;
   LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
   MultipleScatteringLuts multiple_scattering;
   AerialPerspectiveLut aerial_perspective;
@@ -120,7 +127,7 @@ struct Renderer::Impl {
   }
   FrameCache cache() const {
     return {atmosphere_top_altitude_m, atmosphere_luts_key == atmosphereLutsKey(), sky_view_key == skyViewKey(),
-            host.depth_texture != 0};
+            host.depth_texture != 0, cloud_volumes.noise_seed, cloud_volumes.weather_seed};
   }
   void bindLuts() const {
     glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
@@ -134,6 +141,12 @@ struct Renderer::Impl {
     const bool from_host = host.depth_texture != 0;
     glBindTextureUnit(binding::kUnitSceneColor, from_host ? host.color_texture : color ? color->texture.id() : 0);
     glBindTextureUnit(binding::kUnitDepth, from_host ? host.depth_texture : depth ? depth->texture.id() : 0);
+    glBindTextureUnit(binding::kUnitCloudBase, cloud_volumes.base.id());
+    glBindTextureUnit(binding::kUnitCloudDetail, cloud_volumes.detail.id());
+    glBindTextureUnit(binding::kUnitCloudCurl, cloud_volumes.curl.id());
+    glBindTextureUnit(binding::kUnitCloudWeather, cloud_volumes.weather.id());
+    glBindTextureUnit(binding::kUnitCloudLayer, cloud_targets.layer.id());
+    glBindTextureUnit(binding::kUnitCloudDistance, cloud_targets.distance.id());
   }
 
   Impl(Context& c, const RendererOptions& o)
@@ -143,6 +156,7 @@ struct Renderer::Impl {
     glNamedBufferStorage(atmosphere_block.id(), sizeof(GpuAtmosphere), nullptr, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(view_block.id(), sizeof(GpuView), nullptr, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(post_block.id(), sizeof(GpuPost), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferStorage(cloud_block.id(), sizeof(GpuClouds), nullptr, GL_DYNAMIC_STORAGE_BIT);
   }
 };
 
@@ -161,10 +175,13 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
   if (info.renderer.find("llvmpipe") == std::string::npos) return;
   for (const PlannedPass& p : plan.passes) {
     if (p.loop_iterations > kLlvmpipeLoopLimit) {
-      throw std::invalid_argument(
-          p.name + " needs " + std::to_string(p.loop_iterations) + " shader loop iterations per pixel; "
-          "llvmpipe runs at most 65535 (for brute_force_sky: primary_steps * (light_steps + 1) + light_steps "
-          "must be <= 65535)");
+      const std::string knobs =
+          p.name == "cloud_march"
+              ? "for cloud_march: (clouds.quality.steps + 8) * (clouds.quality.light_steps + 2 + min(clouds.ms_octaves "
+                "+ 1, 8)) must be <= 65535: lower clouds.quality.steps or clouds.quality.light_steps"
+              : "for brute_force_sky: primary_steps * (light_steps + 1) + light_steps must be <= 65535";
+      throw std::invalid_argument(p.name + " needs " + std::to_string(p.loop_iterations) +
+                                  " shader loop iterations per pixel; llvmpipe runs at most 65535 (" + knobs + ")");
     }
   }
 }
@@ -189,6 +206,7 @@ void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
     m.atmosphere_top_altitude_m = atm->top_radius_m - atm->bottom_radius_m;
   }
   try {
+    validateSceneAgainstAtmosphere(scene, m.atmosphere_top_altitude_m);
     FramePlan plan = planFrame(scene, output, m.cache());
     checkDriverLimits(plan, m.context.info());
     const GpuAtmosphere gpu = atm ? toGpuAtmosphere(*atm) : GpuAtmosphere{};
@@ -203,6 +221,10 @@ void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
   }
   const GpuView view = makeGpuView(scene);
   glNamedBufferSubData(m.view_block.id(), 0, sizeof view, &view);
+  if (scene.clouds.enabled) {
+    const GpuClouds clouds = makeGpuClouds(scene.clouds);
+    glNamedBufferSubData(m.cloud_block.id(), 0, sizeof clouds, &clouds);
+  }
   m.has_scene = true;
 }
 
@@ -231,6 +253,7 @@ std::vector<PassTime> Renderer::renderFrame() {
   GlStateGuard guard;
   glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockAtmosphere, m.atmosphere_block.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockView, m.view_block.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockClouds, m.cloud_block.id());
   PassContext ctx{m.shaders, m.targets, m.scene, m.empty_vao.id(),
                   m.atmosphere_block.id(), m.view_block.id(), m.post_block.id()};
   const AtmosphereQuality& q = m.scene.sky.quality;
@@ -253,6 +276,12 @@ std::vector<PassTime> Renderer::renderFrame() {
       runTerrainPass(ctx, pass);
     } else if (pass.name == "aerial_perspective_lut") {
       runAerialPerspectiveLut(m.shaders, q, pass.defines, m.aerial_perspective);
+    } else if (pass.name == "cloud_noise") {
+      runCloudNoise(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
+    } else if (pass.name == "cloud_weather") {
+      runCloudWeather(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
+    } else if (pass.name == "cloud_march") {
+      runCloudMarch(ctx, pass, m.cloud_targets);
     } else if (pass.name == "sky") runSkyPass(ctx, pass);
     else if (pass.name == "tonemap") runTonemap(ctx, pass);
     else throw std::logic_error("no driver for planned pass " + pass.name);
@@ -268,6 +297,22 @@ Image Renderer::readRadiance() const {
   const RenderTarget* t = impl_->targets.find("radiance");
   if (!t) throw std::logic_error("readRadiance: no frame rendered");
   return readTarget(*t, 3);
+}
+
+Image Renderer::readCloudLayer() const {
+  const CloudTargets& t = impl_->cloud_targets;
+  if (!t) throw std::logic_error("readCloudLayer: no cloud frame rendered (clouds.enabled false?)");
+  return readTexture(t.layer.id(), t.width, t.height, 4);
+}
+
+Image Renderer::readCloudDistance() const {
+  const CloudTargets& t = impl_->cloud_targets;
+  if (!t) throw std::logic_error("readCloudDistance: no cloud frame rendered (clouds.enabled false?)");
+  return readTexture(t.distance.id(), t.width, t.height, 1);
+}
+
+VolumeImage Renderer::readCloudVolume(const std::string& name) const {
+  return sky::readCloudVolume(impl_->cloud_volumes, name);
 }
 
 Image Renderer::readTonemapped() const {
@@ -292,6 +337,15 @@ std::vector<std::string> Renderer::allocatedTextures() const {
     if (*lut) names.push_back(name);
   }
   if (impl_->aerial_perspective.size > 0) names.push_back("aerial_perspective_lut");
+  const CloudVolumes& v = impl_->cloud_volumes;
+  const std::pair<const char*, bool> clouds[] = {
+      {"cloud_base_noise", static_cast<bool>(v.base)}, {"cloud_detail_noise", static_cast<bool>(v.detail)},
+      {"cloud_curl_noise", static_cast<bool>(v.curl)}, {"cloud_weather", static_cast<bool>(v.weather)},
+      {"cloud_layer", static_cast<bool>(impl_->cloud_targets.layer)},
+      {"cloud_distance", static_cast<bool>(impl_->cloud_targets.distance)}};
+  for (const auto& [name, allocated] : clouds) {
+    if (allocated) names.push_back(name);
+  }
   return names;
 }
 

@@ -9,11 +9,17 @@
 // With opaque geometry (SKY_OPAQUE 1: the demo terrain or a host's colour + depth), pixels whose
 // depth is not the far plane show the surface's radiance through the atmosphere in front of it:
 // from the aerial-perspective froxels, or with SKY_PER_PIXEL_MARCH by marching to the surface.
+// With clouds (SKY_CLOUDS 1) the cloud target (L_c, T_c, cloud distance t_c from cloud_march)
+// is composited as L = L_behind T_c + AP(L_c) with AP(L_c) = T_atm(0, t_c) L_c + (1 - T_c) L_in(0, t_c)
+// (docs/clouds.md section 6): the atmosphere in front of the clouds is not hidden by them.
 #ifndef SKY_PER_PIXEL_MARCH
 #define SKY_PER_PIXEL_MARCH 0
 #endif
 #ifndef SKY_OPAQUE
 #define SKY_OPAQUE 0
+#endif
+#ifndef SKY_CLOUDS
+#define SKY_CLOUDS 0
 #endif
 #include "../common/constants.glsl"
 #include "../common/bindings.glsl"
@@ -29,11 +35,18 @@
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"
 #include "sky_view_lookup.glsl"
-#if SKY_OPAQUE
+#if SKY_OPAQUE || (SKY_CLOUDS && !SKY_PER_PIXEL_MARCH)
 #include "aerial_perspective_lookup.glsl"
+layout(location = 2) uniform float aerial_max_distance;
+#endif
+#if SKY_OPAQUE
 layout(binding = UNIT_SCENE_COLOR) uniform sampler2D scene_color;
 layout(binding = UNIT_DEPTH) uniform sampler2D scene_depth;
-layout(location = 2) uniform float aerial_max_distance;
+#endif
+
+#if SKY_CLOUDS
+layout(binding = UNIT_CLOUD_LAYER) uniform sampler2D cloud_layer;
+layout(binding = UNIT_CLOUD_DISTANCE) uniform sampler2D cloud_distance;
 #endif
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
@@ -82,6 +95,12 @@ void main() {
   vec3 o = vec3(0.0, 0.0, r0);
   float mu = d.z;
 
+#if SKY_CLOUDS
+  // The cloud target may be smaller (resolution_scale): bilinear at this pixel's centre.
+  const vec2 screen_uv = gl_FragCoord.xy / view.viewport;
+  const vec4 cloud = textureLod(cloud_layer, screen_uv, 0.0);
+  const float t_cloud = textureLod(cloud_distance, screen_uv, 0.0).r;
+#endif
   float t_surface = -1.0;  // distance to opaque geometry, -1 if none
   vec3 surface = vec3(0.0);
 #if SKY_OPAQUE
@@ -92,8 +111,16 @@ void main() {
       t_surface = distanceFromDepth(depth, d);
       surface = texelFetch(scene_color, px, 0).rgb;
 #if !SKY_PER_PIXEL_MARCH
-      out_radiance = vec4(applyAerialPerspective(surface, gl_FragCoord.xy / view.viewport, t_surface,
-                                                 aerial_max_distance), 1.0);
+      const vec2 uv = gl_FragCoord.xy / view.viewport;
+      vec3 L = applyAerialPerspective(surface, uv, t_surface, aerial_max_distance);
+#if SKY_CLOUDS
+      // Froxel AP at the cloud distance: AP(L_c) - T_c L_in(0, t_c) = T L_c + (1 - T_c) L_in.
+      if (cloud.a < 1.0) {
+        L = L * cloud.a + applyAerialPerspective(cloud.rgb, uv, t_cloud, aerial_max_distance) -
+            cloud.a * applyAerialPerspective(vec3(0.0), uv, t_cloud, aerial_max_distance);
+      }
+#endif
+      out_radiance = vec4(L, 1.0);
       return;
 #endif
     }
@@ -115,6 +142,9 @@ void main() {
   }
 
   vec3 radiance = vec3(0.0);
+#if SKY_CLOUDS && !SKY_PER_PIXEL_MARCH
+  vec3 sky_view_radiance = vec3(0.0);  // the LUT's value: in-scattering (and the ground behind it)
+#endif
   vec3 transmittance = vec3(1.0);
   bool hits_ground = false;
   float D = 0.0;
@@ -133,10 +163,14 @@ void main() {
     // on the planet and no sun disc shows.
     hits_ground = mu < -sqrt(max(1.0 - (R / r0) * (R / r0), 0.0));
     radiance = lookupSkyView(d);
+#if SKY_CLOUDS
+    sky_view_radiance = radiance;
+#endif
     if (!hits_ground && draw_sun_disc != 0) radiance += sunViewTransmittance(d.z) * sunDisc(d, s);
 #endif
   }
 #if SKY_PER_PIXEL_MARCH
+  const vec3 inscatter = radiance;  // L_in(0, D), before the surface, ground or sun behind it
   if (t_surface >= 0.0) {
     radiance += transmittance * surface;
   } else if (hits_ground) {
@@ -147,6 +181,39 @@ void main() {
     radiance += transmittance * atmosphere.ground_albedo.rgb / PI * E;
   } else if (draw_sun_disc != 0) {
     radiance += transmittance * sunDisc(d, s);
+  }
+#endif
+#if SKY_CLOUDS
+  if (cloud.a < 1.0 && in_atmosphere) {
+    // L = L_behind T_c + T(0, t_c) L_c + (1 - T_c) L_in(0, t_c): the atmosphere in front of the
+    // clouds stays in front of them.
+    const float t = clamp(t_cloud - t_entry, 0.0, D > 0.0 ? D : viewRayLength(r0, h0, mu, hits_ground));
+#if SKY_PER_PIXEL_MARCH
+    // T from the transmittance LUT; the in-scattering in front, the ray's split in proportion
+    // to extinction, L_in(0, t) = L_in(0, D) (1 - T(0, t)) / (1 - T(0, D)) (exact for a
+    // homogeneous ray).
+    const vec3 T_front = lookupTransmittanceAlong(r0, mu, t, hits_ground);
+    const vec3 L_front = inscatter * clamp((1.0 - T_front) / max(1.0 - transmittance, vec3(1e-6)), 0.0, 1.0);
+    radiance = radiance * cloud.a + (1.0 - cloud.a) * L_front + T_front * cloud.rgb;
+#else
+    const vec2 uv = gl_FragCoord.xy / view.viewport;
+    if (t <= aerial_max_distance) {
+      // The froxels: AP(L_c) - T_c L_in(0, t) = T(0, t) L_c + (1 - T_c) L_in(0, t).
+      radiance = radiance * cloud.a + applyAerialPerspective(cloud.rgb, uv, t, aerial_max_distance) -
+                 cloud.a * applyAerialPerspective(vec3(0.0), uv, t, aerial_max_distance);
+    } else {
+      // Beyond the last slice D_a: the froxels up to D_a, then the rest of the sky-view LUT's
+      // in-scattering split in proportion to extinction between D_a and the ray's end.
+      const float D_end = viewRayLength(r0, h0, mu, hits_ground);
+      const vec3 T_front = lookupTransmittanceAlong(r0, mu, t, hits_ground);
+      const vec3 T_a = lookupTransmittanceAlong(r0, mu, aerial_max_distance, hits_ground);
+      const vec3 T_end = lookupTransmittanceAlong(r0, mu, D_end, hits_ground);
+      const vec3 L_a = applyAerialPerspective(vec3(0.0), uv, aerial_max_distance, aerial_max_distance);
+      const vec3 f = clamp((T_a - T_front) / max(T_a - T_end, vec3(1e-6)), 0.0, 1.0);
+      const vec3 L_front = L_a + max(sky_view_radiance - L_a, vec3(0.0)) * f;
+      radiance = radiance * cloud.a + (1.0 - cloud.a) * L_front + T_front * cloud.rgb;
+    }
+#endif
   }
 #endif
   out_radiance = vec4(radiance, 1.0);

@@ -41,7 +41,12 @@ struct FrameCache {
   bool atmosphere_luts_valid = false;       // transmittance, multiple-scattering, irradiance LUTs
   bool sky_view_valid = false;              // sky-view LUT for this camera altitude and sun zenith
   bool host_geometry = false;               // the host gave colour + depth of opaque geometry
+  int cloud_noise_seed = -1;                // seed the cloud noise volumes hold (-1: none built)
+  int cloud_weather_seed = -1;              // seed the cloud weather map holds (-1: none built)
 };
+
+// View samples of cloud_march beyond quality.steps: each entry into cloud steps back once.
+inline constexpr int kCloudMarchStepBacks = 8;
 
 FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache = {});
 

@@ -35,6 +35,18 @@ struct CameraMatrices {
   double near_m = 0, far_m = 0;
 };
 
+// A 3D (or 2D, depth 1) texture's texels as floats: x fastest, then y, then z, `channels` per
+// texel; texel (i, j, k) has its centre at ((i, j, k) + 0.5) / size in the unit tile.
+struct VolumeImage {
+  int width = 0, height = 0, depth = 0, channels = 0;
+  std::vector<float> texels;
+  float at(int x, int y, int z, int c) const {
+    return texels[((static_cast<size_t>(z) * static_cast<size_t>(height) + static_cast<size_t>(y)) *
+                       static_cast<size_t>(width) + static_cast<size_t>(x)) * static_cast<size_t>(channels) +
+                  static_cast<size_t>(c)];
+  }
+};
+
 struct RendererOptions {
   std::string shader_dir;    // empty: the default shader root
   bool synchronous_timing = true;  // glFinish around passes so cpu_ms is meaningful
@@ -67,6 +79,16 @@ class Renderer {
   Image readTonemapped() const;  // RGB in [0,1], sRGB-encoded; requires a planned tonemap pass
   // Copies the tone-mapped image into `framebuffer` (0 = the host's default) of the given size.
   void blitTonemapped(unsigned framebuffer, int width, int height) const;
+
+  // The clouds of the last frame at full precision (a scene with clouds.enabled): the cloud
+  // target, rows top to bottom like readRadiance, at the cloud resolution (resolution_scale):
+  // channels (L_c rgb in W m^-2 sr^-1 nm^-1, T_c); and the transmittance-weighted cloud
+  // distance in m (1 channel, 0 where T_c = 1).
+  Image readCloudLayer() const;
+  Image readCloudDistance() const;
+  // A cloud noise volume as generated (cloud_base_noise, cloud_detail_noise, cloud_curl_noise,
+  // cloud_weather; docs/clouds.md section 4), for texel tests against the CPU reference.
+  VolumeImage readCloudVolume(const std::string& name) const;
 
   // Names of GPU textures currently allocated (for tests of "leave out what is not needed").
   std::vector<std::string> allocatedTextures() const;

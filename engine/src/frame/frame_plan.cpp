@@ -1,6 +1,7 @@
 #include "sky/frame_plan.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,49 @@ void planBruteForce(const Scene& scene, FramePlan& plan) {
            " light steps), no LUTs",
        // N primary samples, each with M light samples; M more for the ground's sun ray.
        n * (m + 1) + m, n * (m + 1) + m});
+}
+
+// Clouds (docs/clouds.md): noise volumes and weather map once per seed, then the march.
+void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FramePlan& plan) {
+  const CloudsDesc& c = scene.clouds;
+  if (!c.enabled) return;
+  if (c.quality.shadow_map) {
+    throw std::invalid_argument(
+        "clouds.quality.shadow_map: the cloud_shadow_map pass is not implemented yet; set it false (the light "
+        "march, clouds.quality.light_steps, lights the clouds)");
+  }
+  if (c.quality.reprojection) {
+    throw std::invalid_argument(
+        "clouds.quality.reprojection: temporal reprojection is not implemented yet; set it false");
+  }
+  const std::string seed = std::to_string(c.seed);
+  if (cache.cloud_noise_seed != c.seed) {
+    // Per base texel: 5 Perlin octaves x 8 corners and 9 Worley evaluations x 27 cells.
+    plan.passes.push_back({"cloud_noise", "compute", {"clouds/cloud_noise.comp"}, {},
+                           "clouds.seed " + seed + ": base 128^3, detail 32^3 and curl 128^2 noise not built for it",
+                           0, 5 * 8 + 9 * 27});
+  }
+  if (cache.cloud_weather_seed != c.seed) {
+    plan.passes.push_back({"cloud_weather", "compute", {"clouds/cloud_weather.comp"}, {},
+                           "clouds.seed " + seed + ": 512^2 weather map not built for it", 0, (4 + 2 + 3) * 8});
+  }
+  // View samples (fine steps and coarse probes, plus the step-backs); each fine step in cloud
+  // marches light_steps more samples towards the sun. Loop iterations per invocation: the view
+  // loop, and in each of its iterations the light loop (light_steps + 1 with its exit) and the
+  // octave loop (ms_octaves + 1), counted as if none were unrolled.
+  const long long view = c.quality.steps + kCloudMarchStepBacks;
+  const long long light = c.quality.light_steps;
+  const bool compute = c.quality.pass == CloudPass::Compute;
+  plan.passes.push_back(
+      {"cloud_march", compute ? "compute" : "fragment",
+       compute ? std::vector<std::string>{"clouds/cloud_march.comp"}
+               : std::vector<std::string>{"common/fullscreen.vert", "clouds/cloud_march.frag"},
+       {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
+        {"CLOUD_OPAQUE", opaque ? "1" : "0"}},
+       "clouds.enabled: " + std::to_string(c.quality.steps) + " view steps x " + std::to_string(light) +
+           " light steps, " + std::to_string(c.ms_octaves) + " octave(s), " + cloudPassName(c.quality.pass) +
+           " pass at resolution scale " + std::to_string(c.quality.resolution_scale),
+       view * (1 + light), view * (1 + (light + 1) + std::min(c.ms_octaves + 1, 8))});
 }
 
 void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
@@ -81,12 +125,15 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
       plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"}, {},
                              "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth", 0, 0});
     }
-    if (use_sky_view) {
-      const long long n = q.aerial_perspective_size;
-      plan.passes.push_back({"aerial_perspective_lut", "compute", {"atmosphere/aerial_perspective_lut.comp"},
-                             {ms_define}, "opaque geometry in view: froxel in-scattering and transmittance",
-                             n * q.aerial_perspective_steps, n * q.aerial_perspective_steps});
-    }
+  }
+  // The froxels serve opaque geometry and the clouds (aerial perspective at the cloud distance).
+  if (use_sky_view && (opaque || scene.clouds.enabled)) {
+    const long long n = q.aerial_perspective_size;
+    plan.passes.push_back({"aerial_perspective_lut", "compute", {"atmosphere/aerial_perspective_lut.comp"},
+                           {ms_define},
+                           std::string(opaque ? "opaque geometry" : "clouds") +
+                               " in view: froxel in-scattering and transmittance",
+                           n * q.aerial_perspective_steps, n * q.aerial_perspective_steps});
   }
   if (use_sky_view && !cache.sky_view_valid) {
     plan.passes.push_back({"sky_view_lut", "compute", {"atmosphere/sky_view_lut.comp"}, {ms_define},
@@ -100,10 +147,16 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   else if (!camera_inside) reason = "camera above the atmosphere: per-pixel march (a sky-view LUT cannot serve it)";
   else reason = "sky.method per_pixel: per-pixel march fed by the transmittance and multiple-scattering LUTs";
   const long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
+  planClouds(scene, cache, opaque, plan);
+  if (scene.clouds.enabled) {
+    reason += use_sky_view ? "; clouds composited with froxel aerial perspective at their distance"
+                           : "; clouds composited with transmittance-LUT aerial perspective at their distance";
+  }
   plan.passes.push_back(
       {"sky", "fragment", {"atmosphere/sky.vert", "atmosphere/sky.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
-        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define, {"SKY_OPAQUE", opaque ? "1" : "0"}},
+        {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define, {"SKY_OPAQUE", opaque ? "1" : "0"},
+        {"SKY_CLOUDS", scene.clouds.enabled ? "1" : "0"}},
        reason, per_pixel, per_pixel});
 }
 
@@ -112,8 +165,14 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
 FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache) {
   validateScene(scene);
   FramePlan plan;
-  if (scene.sky.method == SkyMethod::BruteForce) planBruteForce(scene, plan);
-  else planLutSky(scene, cache, plan);
+  if (scene.sky.method == SkyMethod::BruteForce) {
+    if (scene.clouds.enabled) {
+      throw std::invalid_argument("clouds.enabled needs sky.method lut or per_pixel (brute_force has no cloud composite)");
+    }
+    planBruteForce(scene, plan);
+  } else {
+    planLutSky(scene, cache, plan);
+  }
   if (output.tonemapped) {
     plan.passes.push_back({"tonemap", "fragment", {"common/fullscreen.vert", "post/tonemap.frag"}, {},
                            "8-bit sRGB output requested: exposure EV100 " +

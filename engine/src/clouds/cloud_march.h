@@ -1,0 +1,24 @@
+#pragma once
+// cloud_march: the clouds along every view ray (shaders/clouds/cloud_march.{frag,comp}, one
+// shared include) into the cloud target: rgb = L_c (in-scattered radiance of the clouds alone),
+// a = T_c, and the transmittance-weighted cloud distance (m) beside it. Needs the atmosphere,
+// view and cloud blocks, the transmittance and irradiance LUTs and the cloud volumes bound.
+#include "frame/pass_context.h"
+#include "gl/handles.h"
+
+namespace sky {
+
+struct CloudTargets {
+  gl::Texture layer;     // RGBA32F (L_c, T_c)
+  gl::Texture distance;  // R32F t_c
+  gl::Framebuffer framebuffer;  // both attached (fragment pass)
+  int width = 0, height = 0;
+  explicit operator bool() const { return static_cast<bool>(layer); }
+};
+
+// Size of the cloud target for an image of width x height at resolution_scale.
+void cloudTargetSize(const Scene& scene, int& width, int& height);
+
+void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets);
+
+}  // namespace sky

@@ -1,0 +1,33 @@
+#pragma once
+// cloud_noise and cloud_weather (shaders/clouds/cloud_noise.comp, cloud_weather.comp): the
+// seed's noise volumes and weather map of docs/clouds.md section 4. Made once per seed; the
+// frame plan leaves them out while the seed is unchanged.
+#include <string>
+#include <vector>
+
+#include "gl/handles.h"
+#include "gl/shader_cache.h"
+#include "sky/renderer.h"
+
+namespace sky {
+
+inline constexpr int kCloudBaseSize = 128, kCloudDetailSize = 32, kCloudCurlSize = 128, kCloudWeatherSize = 512;
+
+struct CloudVolumes {
+  gl::Texture base;     // cloud_base_noise   128^3 R16F
+  gl::Texture detail;   // cloud_detail_noise  32^3 R16F
+  gl::Texture curl;     // cloud_curl_noise   128^2 RG16F
+  gl::Texture weather;  // cloud_weather      512^2 RGBA16F
+  int noise_seed = -1, weather_seed = -1;  // what they hold; -1 before the first build
+};
+
+// Allocates (first time) and fills the three noise volumes for `seed`.
+void runCloudNoise(gl::ShaderCache& shaders, int seed, CloudVolumes& volumes);
+// Allocates (first time) and fills the weather map for `seed`.
+void runCloudWeather(gl::ShaderCache& shaders, int seed, CloudVolumes& volumes);
+
+// A volume's texels as floats (sky/renderer.h: VolumeImage). Name:
+// cloud_base_noise|cloud_detail_noise|cloud_curl_noise|cloud_weather.
+VolumeImage readCloudVolume(const CloudVolumes& volumes, const std::string& name);
+
+}  // namespace sky

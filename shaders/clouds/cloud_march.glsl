@@ -1,0 +1,203 @@
+// cloud_march: the clouds along one view ray (docs/clouds.md sections 5 and 6), shared by
+// cloud_march.frag and cloud_march.comp so both give the same image. Returns the in-scattered
+// radiance L_c of the clouds alone (W m^-2 sr^-1 nm^-1, the sky's units, before the atmosphere
+// between camera and clouds), their grey transmittance T_c, and the transmittance-weighted
+// cloud distance t_c = int t dT / int dT (where aerial perspective is applied).
+//
+// Stepping: the fine step is the shell length / quality.steps, so a ray that is cloud all the way
+// still reaches the end. In empty space the march probes coarse steps (2 fine) with the base
+// shape only (erosion only lowers rho: a zero there is a zero of rho); a probe that finds cloud
+// steps back to the start of its coarse step and marches fine from there; 4 empty fine steps
+// in a row return to coarse. Each probe and fine step costs one density sample; the loop runs at
+// most quality.steps + CLOUD_STEP_BACKS iterations.
+//
+// Per fine step of length d with sigma_t, sigma_s = albedo sigma_t and source S (radiance per
+// unit sigma_s), the energy-conserving integral (Hillaire 2016)
+//   L += T S sigma_s (1 - exp(-sigma_t d)) / sigma_t,   T *= exp(-sigma_t d),
+// with (1 - e^-x) / sigma_t = d (1 - x/2 + x^2/6) for x = sigma_t d < 1e-3 (no 0/0).
+//
+// Needs constants, bindings, ray_sphere, view, atmosphere_params, lut_mapping,
+// transmittance_lookup, cloud_params, cloud_density, cloud_phase and cloud_shell.
+#ifndef CLOUD_OPAQUE
+#define CLOUD_OPAQUE 0  // 1: opaque geometry (scene depth) ends the ray
+#endif
+const int CLOUD_STEP_BACKS = 8;
+const float CLOUD_COARSE_FACTOR = 2.0;
+const int CLOUD_EMPTY_TO_COARSE = 4;
+const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray changes L_c by < 1e-4 L
+
+layout(binding = UNIT_IRRADIANCE) uniform sampler2D cloud_irradiance_lut;
+layout(location = 0) uniform ivec2 cloud_target_size;  // pixels of the cloud target
+#if CLOUD_OPAQUE
+layout(binding = UNIT_DEPTH) uniform sampler2D cloud_scene_depth;
+#endif
+
+struct CloudSample {
+  vec3 radiance;       // L_c
+  float transmittance; // T_c
+  float distance;      // t_c, m from the camera (0 where T_c = 1)
+};
+
+// Altitude of o + t d for a camera at altitude h0 on the +Z axis above the planet centre:
+// r^2 - R^2 = h0 (2 R + h0) + t (2 r0 mu + t), h = (r^2 - R^2) / (r + R): no cancellation of
+// planet-scale squares.
+float cloudAltitudeAt(float R, float h0, float mu, float t) {
+  const float A = h0 * (2.0 * R + h0) + t * (2.0 * (R + h0) * mu + t);
+  return A / (sqrt(max(R * R + A, 0.0)) + R);
+}
+
+// (1 - exp(-sigma_t d)) / sigma_t with its series for small sigma_t d.
+float cloudStepIntegral(float sigma_t, float d) {
+  const float x = sigma_t * d;
+  return x < 1e-3 ? d * (1.0 - 0.5 * x + x * x / 6.0) : (1.0 - exp(-x)) / sigma_t;
+}
+
+// Optical depth towards the sun from the point at altitude h (radial unit n) through the rest of
+// the shell, by quality.light_steps steps that grow quadratically (t_j = L (j / n)^2: short
+// near the sample where the shadowing is strongest), midpoint rule.
+float cloudLightOpticalDepth(vec3 p, vec3 n, float h, vec3 s, float mu_s) {
+  const int steps = clouds.steps.y;
+  if (steps <= 0) return 0.0;
+  const float R = atmosphere.bottom_radius;
+  const float r = R + h;
+  float a0, a1, b0, b1;
+  if (!cloudSphereRoots(r, mu_s, h - clouds.layer.y, R + clouds.layer.y, a0, a1)) return 0.0;
+  float length_m = max(a1, 0.0);
+  if (cloudSphereRoots(r, mu_s, h - clouds.layer.x, R + clouds.layer.x, b0, b1) && b0 > 0.0) {
+    length_m = min(length_m, b0);
+  }
+  float tau = 0.0, t_prev = 0.0;
+  for (int j = 1; j <= 64; ++j) {
+    if (j > steps) break;
+    const float u = float(j) / float(steps);
+    const float t = length_m * u * u;
+    const float tm = 0.5 * (t_prev + t);
+    // Altitude along the sun ray from the sample, by the same stable form.
+    const float hj = cloudAltitudeAt(R, h, mu_s, tm);
+    tau += clouds.layer.z * cloudDensity(p + tm * s, hj, true) * (t - t_prev);
+    t_prev = t;
+  }
+  return tau;
+}
+
+// Radiance scattered towards the viewer per unit sigma_s at a cloud sample: the sun through
+// the atmosphere (transmittance LUT at the sample's altitude, 0 where the planet hides it) and
+// the clouds towards it (Wrenninge et al. 2013 octaves: extinction a^i, contribution b^i,
+// eccentricity c^i; octave 0 alone is single scattering), plus the ambient sky.
+vec3 cloudSource(vec3 p, float h, vec3 d, vec3 s) {
+  const float R = atmosphere.bottom_radius;
+  const vec3 n = normalize(vec3(p.xy, R + p.z));
+  const float mu_s = dot(n, s);
+  vec3 source = vec3(0.0);
+  const vec3 T_atm = lookupSunTransmittance(R + h, mu_s);
+  if (max(T_atm.r, max(T_atm.g, T_atm.b)) > 0.0) {
+    const float tau = cloudLightOpticalDepth(p, n, h, s, mu_s);
+    const float nu = dot(d, s);
+    float a = 1.0, b = 1.0, c = 1.0, sum = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      if (i >= clouds.steps.z) break;
+      sum += b * cloudPhase(nu, c) * exp(-a * tau);
+      a *= clouds.multiple.x;
+      b *= clouds.multiple.y;
+      c *= clouds.multiple.z;
+    }
+    // Powder (Schneider 2015, "beer-powder"): 2 e^-tau (1 - e^-2 tau) / e^-tau, dark edges facing
+    // the sun. Optional, off in the checked single-scattering mode.
+    if (clouds.flags.y != 0) sum *= 2.0 * (1.0 - exp(-2.0 * tau));
+    source += atmosphere.solar_irradiance.rgb * T_atm * sum;
+  }
+  if (clouds.flags.x != 0) {
+    // L_amb = E_up(h_mid, mu_s) / pi from the upper hemisphere; an isotropic scatterer sees half
+    // the sphere of it: int_upper L_amb / (4 pi) dw = L_amb / 2. Cloud occlusion is left out.
+    const float h_mid = 0.5 * (clouds.layer.x + clouds.layer.y);
+    const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, h_mid, mu_s,
+                                         vec2(textureSize(cloud_irradiance_lut, 0)));
+    source += 0.5 * textureLod(cloud_irradiance_lut, uv, 0.0).rgb / PI;
+  }
+  return source;
+}
+
+// The clouds along direction d from the camera (altitude view.camera_altitude on +Z), up to
+// t_max (opaque geometry; 1e30 if none).
+CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
+  CloudSample result;
+  result.radiance = vec3(0.0);
+  result.transmittance = 1.0;
+  result.distance = 0.0;
+  const float R = atmosphere.bottom_radius;
+  const float h0 = view.camera_altitude;
+  const float mu = d.z;
+  const CloudSegments shell = cloudShellSegments(R, h0, mu, clouds.layer.x, clouds.layer.y, t_max);
+  if (shell.count == 0) return result;  // no cloud work for rays that never cross the shell
+  float total = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    if (k < shell.count) total += shell.seg[k].y - shell.seg[k].x;
+  }
+  const int steps = clouds.steps.x;
+  const float fine = total / float(steps);
+  const float coarse = CLOUD_COARSE_FACTOR * fine;
+  const vec3 o = vec3(0.0, 0.0, h0);
+  int segment = 0;
+  float t = shell.seg[0].x;
+  bool fine_mode = false;
+  int empty_run = 0;
+  float T = 1.0, weight = 0.0, weighted_t = 0.0;
+  vec3 L = vec3(0.0);
+  for (int i = 0; i < steps + CLOUD_STEP_BACKS; ++i) {
+    if (t >= shell.seg[segment].y) {  // the next segment, if any
+      segment += 1;
+      if (segment >= shell.count) break;
+      t = shell.seg[segment].x;
+    }
+    const float seg_end = shell.seg[segment].y;
+    if (!fine_mode) {
+      const float dt = min(coarse, seg_end - t);
+      const float tm = t + 0.5 * dt;
+      if (cloudDensity(o + tm * d, cloudAltitudeAt(R, h0, mu, tm), false) <= 0.0) {
+        t += dt;
+        continue;
+      }
+      fine_mode = true;  // stay at t: step back to the start of the probed coarse step
+      empty_run = 0;
+      continue;
+    }
+    const float dt = min(fine, seg_end - t);
+    const float tm = t + 0.5 * dt;
+    const vec3 p = o + tm * d;
+    const float h = cloudAltitudeAt(R, h0, mu, tm);
+    const float rho = cloudDensity(p, h, true);
+    if (rho > 0.0) {
+      empty_run = 0;
+      const float sigma_t = clouds.layer.z * rho;
+      const float sigma_s = clouds.layer.w * sigma_t;
+      const vec3 S = cloudSource(p, h, d, s);
+      L += T * S * sigma_s * cloudStepIntegral(sigma_t, dt);
+      const float T_next = T * exp(-sigma_t * dt);
+      weight += T - T_next;
+      weighted_t += (T - T_next) * tm;
+      T = T_next;
+      if (T < CLOUD_MIN_TRANSMITTANCE) break;
+    } else if (++empty_run >= CLOUD_EMPTY_TO_COARSE) {
+      fine_mode = false;
+    }
+    t += dt;
+  }
+  result.radiance = L;
+  result.transmittance = clamp(T, 0.0, 1.0);
+  result.distance = weight > 0.0 ? weighted_t / weight : 0.0;
+  return result;
+}
+
+// The cloud target's pixel whose centre is `frag` (in cloud-target pixels): its view direction
+// is that of the same point of the full image (resolution_scale < 1 makes the target smaller).
+CloudSample marchCloudPixel(vec2 frag) {
+  const vec2 full = frag / vec2(cloud_target_size) * view.viewport;
+  const vec3 d = viewDirection(full);
+  float t_max = 1e30;
+#if CLOUD_OPAQUE
+  const ivec2 depth_size = textureSize(cloud_scene_depth, 0);
+  const float depth = texelFetch(cloud_scene_depth, clamp(ivec2(full), ivec2(0), depth_size - 1), 0).r;
+  if (depth < 1.0) t_max = distanceFromDepth(depth, d);
+#endif
+  return marchClouds(d, view.sun_direction.xyz, t_max);
+}

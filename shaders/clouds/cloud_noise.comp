@@ -1,0 +1,73 @@
+#version 450 core
+#extension GL_GOOGLE_include_directive : enable
+// cloud_noise: the seed's noise volumes (docs/clouds.md section 4), one permutation each:
+//   CLOUD_NOISE_VOLUME 0: cloud_base_noise   128^3 R16F  B(x)
+//                      1: cloud_detail_noise  32^3 R16F  D(x)
+//                      2: cloud_curl_noise   128^2 RG16F C(x, y)
+// Texel i of an N-texel axis is evaluated at its centre x = (i + 0.5) / N of the unit tile.
+#ifndef CLOUD_NOISE_VOLUME
+#define CLOUD_NOISE_VOLUME 0
+#endif
+#include "cloud_hash.glsl"
+#include "cloud_noise_functions.glsl"
+
+layout(location = 0) uniform uint seed;
+
+#if CLOUD_NOISE_VOLUME == 2
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0, rg16f) uniform writeonly image2D volume;
+#else
+layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+layout(binding = 0, r16f) uniform writeonly image3D volume;
+#endif
+
+// B(x) = saturate(remap(pw, lf - 1, 1, 0, 1)), pw = saturate(remap(p01, w4 - 1, 1, 0, 1)):
+// Perlin-Worley base shape eroded by a low-frequency Worley fBm.
+float baseNoise(vec3 x) {
+  const uvec3 perlin_seed = seedOffset(seed, S_PERLIN), worley_seed = seedOffset(seed, S_WORLEY);
+  float p;
+  PERLIN_FBM(p, 4.0 * x, 4, 5, perlin_seed)
+  const float p01 = saturate(0.5 + 0.5 * p);
+  const float w4 = worleyFbm(x, 4, worley_seed);
+  const float lf = 0.625 * w4 + 0.25 * worleyFbm(x, 8, worley_seed) + 0.125 * worleyFbm(x, 16, worley_seed);
+  const float pw = saturate(remap(p01, w4 - 1.0, 1.0, 0.0, 1.0));
+  return saturate(remap(pw, lf - 1.0, 1.0, 0.0, 1.0));
+}
+
+// D(x) = 0.625 wfbm(x, 2) + 0.25 wfbm(x, 4) + 0.125 wfbm(x, 8).
+float detailNoise(vec3 x) {
+  const uvec3 worley_seed = seedOffset(seed, S_WORLEY);
+  return 0.625 * worleyFbm(x, 2, worley_seed) + 0.25 * worleyFbm(x, 4, worley_seed) +
+         0.125 * worleyFbm(x, 8, worley_seed);
+}
+
+// psi(x, y) = pfbm((4x, 4y, 0.5), 4, 3): the stream function whose curl distorts the detail.
+float streamFunction(vec2 xy) {
+  float psi;
+  PERLIN_FBM(psi, vec3(4.0 * xy, 0.5), 4, 3, seedOffset(seed, S_CURL))
+  return psi;
+}
+
+void main() {
+#if CLOUD_NOISE_VOLUME == 2
+  const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  const ivec2 size = imageSize(volume);
+  if (any(greaterThanEqual(texel, size))) return;
+  const vec2 x = (vec2(texel) + 0.5) / vec2(size);
+  // C = (dpsi/dy, -dpsi/dx) / 32 by central differences with step 1/128.
+  const float h = 1.0 / 128.0;
+  const float dpsi_dx = (streamFunction(x + vec2(h, 0.0)) - streamFunction(x - vec2(h, 0.0))) / (2.0 * h);
+  const float dpsi_dy = (streamFunction(x + vec2(0.0, h)) - streamFunction(x - vec2(0.0, h))) / (2.0 * h);
+  imageStore(volume, texel, vec4(dpsi_dy / 32.0, -dpsi_dx / 32.0, 0.0, 0.0));
+#else
+  const ivec3 texel = ivec3(gl_GlobalInvocationID);
+  const ivec3 size = imageSize(volume);
+  if (any(greaterThanEqual(texel, size))) return;
+  const vec3 x = (vec3(texel) + 0.5) / vec3(size);
+#if CLOUD_NOISE_VOLUME == 0
+  imageStore(volume, texel, vec4(baseNoise(x)));
+#else
+  imageStore(volume, texel, vec4(detailNoise(x)));
+#endif
+#endif
+}
