@@ -41,6 +41,9 @@ const std::vector<FlagSpec> kFlags = {
     {"--method", true, false, "sky method: lut|per_pixel|brute_force (default lut)"},
     {"--multiple-scattering", true, false, "LUT pipeline's model: hillaire|directional (default directional)"},
     {"--quality", true, false, "LUT quality level: low|default|high (docs/bench; default: the scene's)"},
+    {"--cloud-pass", true, false, "cloud march as a fragment|compute pass (scenes with clouds.enabled)"},
+    {"--cloud-steps", true, false, "cloud march view steps [1, 1024] (clouds.quality.steps)"},
+    {"--cloud-light-steps", true, false, "cloud march sun light steps [0, 64] (clouds.quality.light_steps)"},
     {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
     {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
     {"--plan", false, false, "print the frame plan and exit without rendering"},
@@ -99,6 +102,15 @@ sky::Scene sceneFromArgs(const sky::cli::Args& args) {
       throw UsageError("--quality must be low|default|high (got '" + args.str("--quality") + "')");
     }
   }
+  if (args.has("--cloud-pass")) {
+    try {
+      s.clouds.quality.pass = sky::parseCloudPass(args.str("--cloud-pass"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--cloud-pass must be fragment|compute (got '" + args.str("--cloud-pass") + "')");
+    }
+  }
+  if (args.has("--cloud-steps")) s.clouds.quality.steps = args.integer("--cloud-steps", 1, 1024);
+  if (args.has("--cloud-light-steps")) s.clouds.quality.light_steps = args.integer("--cloud-light-steps", 0, 64);
   if (args.has("--method")) {
     try {
       s.sky.method = sky::parseSkyMethod(args.str("--method"));

@@ -4,12 +4,16 @@
 // between camera and clouds), their grey transmittance T_c, and the transmittance-weighted
 // cloud distance t_c = int t dT / int dT (where aerial perspective is applied).
 //
-// Stepping: the fine step is the shell length / quality.steps, so a ray that is cloud all the way
-// still reaches the end. In empty space the march probes coarse steps (2 fine) with the base
-// shape only (erosion only lowers rho: a zero there is a zero of rho); a probe that finds cloud
-// steps back to the start of its coarse step and marches fine from there; 4 empty fine steps
-// in a row return to coarse. Each probe and fine step costs one density sample; the loop runs at
-// most quality.steps + CLOUD_STEP_BACKS iterations.
+// Stepping: fine steps grow with the distance s marched along the shell, dt(s) = m + k s, from
+// m = min(layer thickness, shell length) / quality.steps (a vertical ray's step), with k chosen
+// so that quality.steps fine steps cover the shell length L exactly:
+//   (m / k) ((1 + k)^N - 1) = L   (k = 0 when N m = L),
+// so clouds near the camera are resolved while rays grazing the layer for hundreds of km still
+// reach its end. In empty space the march probes coarse steps (2 dt) with the base shape only
+// (erosion only lowers rho: a zero there is a zero of rho); a probe that finds cloud steps back
+// to the start of its coarse step and marches fine from there; 4 empty fine steps in a row
+// return to coarse. Each probe and fine step costs one density sample; the loop runs at most
+// quality.steps + CLOUD_STEP_BACKS iterations.
 //
 // Per fine step of length d with sigma_t, sigma_s = albedo sigma_t and source S (radiance per
 // unit sigma_s), the energy-conserving integral (Hillaire 2016)
@@ -24,7 +28,7 @@
 const int CLOUD_STEP_BACKS = 8;
 const float CLOUD_COARSE_FACTOR = 2.0;
 const int CLOUD_EMPTY_TO_COARSE = 4;
-const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray changes L_c by < 1e-4 L
+const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray adds < 1e-4 of L_c's scale
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D cloud_irradiance_lut;
 layout(location = 0) uniform ivec2 cloud_target_size;  // pixels of the cloud target
@@ -44,6 +48,17 @@ struct CloudSample {
 float cloudAltitudeAt(float R, float h0, float mu, float t) {
   const float A = h0 * (2.0 * R + h0) + t * (2.0 * (R + h0) * mu + t);
   return A / (sqrt(max(R * R + A, 0.0)) + R);
+}
+
+// The growth k of the fine step dt(s) = m + k s for N steps over length L (see above), by the
+// fixed point k <- (L k / m + 1)^(1/N) - 1 started above the root at (L / m)^(1/N) - 1: it
+// decreases monotonically (rate ~ (1 + k) / (N k) < 1), so k never falls below the root and the
+// steps always reach the end. Uniform steps (k = 0) when L <= 1.5 N m.
+float cloudStepGrowth(float L, float m, float N) {
+  if (L <= 1.5 * N * m) return 0.0;
+  float k = pow(L / m, 1.0 / N) - 1.0;
+  for (int i = 0; i < 8; ++i) k = pow(L * k / m + 1.0, 1.0 / N) - 1.0;
+  return k;
 }
 
 // (1 - exp(-sigma_t d)) / sigma_t with its series for small sigma_t d.
@@ -134,8 +149,11 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
     if (k < shell.count) total += shell.seg[k].y - shell.seg[k].x;
   }
   const int steps = clouds.steps.x;
-  const float fine = total / float(steps);
-  const float coarse = CLOUD_COARSE_FACTOR * fine;
+  const float N = float(steps);
+  float m = min(clouds.layer.y - clouds.layer.x, total) / N;
+  const float k = cloudStepGrowth(total, m, N);
+  if (k == 0.0) m = total / N;
+  float marched = 0.0;  // s: distance covered along the shell so far
   const vec3 o = vec3(0.0, 0.0, h0);
   int segment = 0;
   float t = shell.seg[0].x;
@@ -150,11 +168,13 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       t = shell.seg[segment].x;
     }
     const float seg_end = shell.seg[segment].y;
+    const float fine = m + k * marched;
     if (!fine_mode) {
-      const float dt = min(coarse, seg_end - t);
+      const float dt = min(CLOUD_COARSE_FACTOR * fine, seg_end - t);
       const float tm = t + 0.5 * dt;
       if (cloudDensity(o + tm * d, cloudAltitudeAt(R, h0, mu, tm), false) <= 0.0) {
         t += dt;
+        marched += dt;
         continue;
       }
       fine_mode = true;  // stay at t: step back to the start of the probed coarse step
@@ -176,11 +196,17 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       weight += T - T_next;
       weighted_t += (T - T_next) * tm;
       T = T_next;
-      if (T < CLOUD_MIN_TRANSMITTANCE) break;
+      // Opaque from here on: the rest of the cloud hides the background, whose brightest part,
+      // the sun disc (~3e4 times the sky), would otherwise shine through a T_c of 1e-4.
+      if (T < CLOUD_MIN_TRANSMITTANCE) {
+        T = 0.0;
+        break;
+      }
     } else if (++empty_run >= CLOUD_EMPTY_TO_COARSE) {
       fine_mode = false;
     }
     t += dt;
+    marched += dt;
   }
   result.radiance = L;
   result.transmittance = clamp(T, 0.0, 1.0);

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cloud_test_scene.h"
 #include "gl_test_env.h"
@@ -132,8 +134,11 @@ TEST_F(CloudNoiseTest, VolumesAreBuiltOncePerSeedAndMatchTheContract) {
   EXPECT_GT(*bmax - *bmin, 0.2f);
   const VolumeImage weather = r.readCloudVolume("cloud_weather");
   for (size_t i = 0; i < weather.texels.size(); ++i) {
-    if (i % 4 == 3) ASSERT_EQ(weather.texels[i], 0.0f);
-    else ASSERT_TRUE(weather.texels[i] >= 0.0f && weather.texels[i] <= 1.0f) << i;
+    if (i % 4 == 3) {
+      ASSERT_EQ(weather.texels[i], 0.0f);
+    } else {
+      ASSERT_TRUE(weather.texels[i] >= 0.0f && weather.texels[i] <= 1.0f) << i;
+    }
   }
   const VolumeImage curl = r.readCloudVolume("cloud_curl_noise");
   for (float v : curl.texels) ASSERT_TRUE(std::isfinite(v));
@@ -174,6 +179,47 @@ TEST_F(CloudNoiseTest, PlansOverTheLlvmpipeLoopCapAreRefusedNamingTheKnob) {
   // At test settings the march is far below it.
   r.setScene(noiseScene(0));
   for (const PlannedPass& p : r.plan().passes) EXPECT_LE(p.loop_iterations, 65535) << p.name;
+}
+
+TEST(CloudPlanTest, ListsTheCloudPassesWithTheirCostsBeforeTheComposite) {
+  Scene s = noiseScene(0);
+  s.clouds.quality.steps = 40;
+  s.clouds.quality.light_steps = 5;
+  const FramePlan plan = planFrame(s, {});
+  std::vector<std::string> names;
+  for (const PlannedPass& p : plan.passes) names.push_back(p.name);
+  const auto at = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  ASSERT_TRUE(plan.has("cloud_noise") && plan.has("cloud_weather") && plan.has("cloud_march"));
+  EXPECT_LT(at("irradiance_lut"), at("cloud_march"));
+  EXPECT_LT(at("cloud_noise"), at("cloud_march"));
+  EXPECT_LT(at("cloud_weather"), at("cloud_march"));
+  EXPECT_LT(at("cloud_march"), at("sky"));
+  for (const PlannedPass& p : plan.passes) {
+    if (p.name == "cloud_march") {
+      EXPECT_EQ(p.stage, "fragment");
+      // (steps + step-backs) view samples, each with light_steps sun samples at most.
+      EXPECT_EQ(p.samples_per_pixel, (40 + kCloudMarchStepBacks) * (1 + 5));
+      EXPECT_GT(p.loop_iterations, p.samples_per_pixel / 6);
+      EXPECT_LE(p.loop_iterations, 65535);
+    }
+    if (p.name == "sky") {
+      EXPECT_NE(std::find(p.defines.begin(), p.defines.end(), std::pair<std::string, std::string>{"SKY_CLOUDS", "1"}),
+                p.defines.end());
+    }
+  }
+  s.clouds.quality.pass = CloudPass::Compute;
+  const FramePlan compute = planFrame(s, {});
+  for (const PlannedPass& p : compute.passes) {
+    if (p.name == "cloud_march") {
+      EXPECT_EQ(p.stage, "compute");
+    }
+  }
+  // Not implemented yet: refused with the field's name rather than silently ignored.
+  s.clouds.quality.shadow_map = true;
+  EXPECT_THROW(planFrame(s, {}), std::invalid_argument);
+  s.clouds.quality.shadow_map = false;
+  s.clouds.enabled = false;
+  for (const PlannedPass& p : planFrame(s, {}).passes) EXPECT_EQ(p.name.rfind("cloud", 0), std::string::npos);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ inline Scene smallCloudScene(int width = 40, int height = 22) {
   s.camera.pitch_deg = 25;
   s.camera.fov_deg = 80;
   s.clouds.enabled = true;
-  s.clouds.coverage = 0.6;
+  s.clouds.coverage = 0.4;  // broken cumulus: sunlit edges and gaps (0.5 and above is mostly overcast)
   s.clouds.quality.steps = 32;
   s.clouds.quality.light_steps = 4;
   return s;
