@@ -74,12 +74,13 @@ PhaseFunction cloudPhaseFunction(const CloudParams& p) {
   return f;
 }
 
-std::shared_ptr<const clouds::CloudVolumes> sharedCloudVolumes(std::uint32_t seed, int threads) {
+std::shared_ptr<const clouds::CloudVolumes> sharedCloudVolumes(std::uint32_t seed, const clouds::VolumeSizes& sizes,
+                                                               int threads) {
   static std::mutex mutex;
-  static std::map<std::uint32_t, std::shared_ptr<const clouds::CloudVolumes>> cache;
+  static std::map<std::pair<std::uint32_t, clouds::VolumeSizes>, std::shared_ptr<const clouds::CloudVolumes>> cache;
   std::lock_guard<std::mutex> lock(mutex);  // a second caller waits for the bake, never repeats it
-  auto& slot = cache[seed];
-  if (!slot) slot = std::make_shared<const clouds::CloudVolumes>(clouds::bakeCloudVolumes(seed, threads));
+  auto& slot = cache[{seed, sizes}];
+  if (!slot) slot = std::make_shared<const clouds::CloudVolumes>(clouds::bakeCloudVolumes(seed, threads, sizes));
   return slot;
 }
 
@@ -93,7 +94,9 @@ CloudField::CloudField(const CloudParams& params, const CloudFieldOptions& optio
       throw std::invalid_argument("CloudFieldOptions.homogeneous_density must be in [0, 1e6]");
     return;
   }
-  volumes_ = sharedCloudVolumes(params_.seed, options_.threads);
+  if (options_.volume_sizes.weather % 4 != 0)
+    throw std::invalid_argument("CloudFieldOptions.volume_sizes.weather must be a multiple of 4");
+  volumes_ = sharedCloudVolumes(params_.seed, options_.volume_sizes, options_.threads);
   base_max_ = volumes_->base.maxValue(0);
   buildWeatherBlocks();
 }

@@ -60,6 +60,7 @@ struct CloudFieldOptions {
   // trackers must detect.
   double homogeneous_density = -1;
   double majorant_scale = 1;
+  clouds::VolumeSizes volume_sizes;  // section 4's sizes; weather a multiple of 4
 };
 
 class CloudField {
@@ -98,6 +99,7 @@ class CloudField {
 
 // The volumes for a seed, baked on first use and shared (thread-safe cache: a test suite or a
 // tool rendering several images bakes each seed once).
-std::shared_ptr<const clouds::CloudVolumes> sharedCloudVolumes(std::uint32_t seed, int threads);
+std::shared_ptr<const clouds::CloudVolumes> sharedCloudVolumes(std::uint32_t seed, const clouds::VolumeSizes& sizes,
+                                                               int threads);
 
 }  // namespace sky::ref

@@ -132,6 +132,72 @@ Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, 
   return l;
 }
 
+namespace {
+
+// Mode single: one stratum per view sub-step k (between table nodes k and k + 1), weight
+// w_k = e^-tau_k - e^-tau_k+1 (exact given the quadrature's tau), the point jittered inside the
+// stratum by its collision CDF: X_k = albedo w_k p(theta) E_sun T_atm(x) e^-tau_sun(x).
+void singleScatteringRay(const RayContext& c, const Vec3& origin, const Vec3& direction, const OpticalDepthTable& table,
+                         Rng& rng, TrackingStats& stats, CloudPixel& px) {
+  const size_t nw = px.radiance.size();
+  const double albedo = c.field.params().albedo;
+  const double phase = evalPhase(c.phase, mc::dot(direction, c.sun));
+  Spectrum e(nw, 0.0), prev(nw, 0.0), var(nw, 0.0);
+  bool have_prev = false;
+  for (size_t k = 0; k + 1 < table.t.size(); ++k) {
+    const double tau0 = table.tau[k], tau1 = table.tau[k + 1];
+    if (!(tau1 > tau0)) continue;  // empty gap between majorant segments
+    const double e0 = std::exp(-tau0), e1 = std::exp(-tau1);
+    const double w = e0 - e1;
+    // Jittered: a uniform point of the stratum's CDF; else its median (deterministic midpoint).
+    const double xi = c.opt.jitter ? rng.uniform() : 0.5;
+    const double tau_star = -std::log(e0 - xi * w);
+    const double t = table.t[k] + (tau_star - tau0) / (tau1 - tau0) * (table.t[k + 1] - table.t[k]);
+    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
+    double f = 0;
+    if (sunIrradiance(c, p, e)) {
+      const double tau_sun = opticalDepthToInfinity(c.field, p, c.sun, c.opt.sun_step_m, c.opt.tau_stop_sun,
+                                                    c.opt.tracking, stats);
+      if (tau_sun <= c.opt.tau_stop_sun) f = albedo * w * phase * std::exp(-tau_sun);
+    }
+    for (size_t l = 0; l < nw; ++l) {
+      const double x = f * e[l];
+      px.radiance[l] += x;
+      // Paired strata: E[(X_a - X_b)^2] >= Var X_a + Var X_b, a conservative variance.
+      if (have_prev) var[l] += (x - prev[l]) * (x - prev[l]);
+      prev[l] = x;
+    }
+    have_prev = !have_prev;
+  }
+  for (size_t l = 0; l < nw; ++l) px.radiance_se[l] = std::sqrt(var[l]);
+}
+
+// Mode full: spp paths, the first collision from stratum k of the view ray's collision CDF.
+void pathTraceRay(const RayContext& c, const Vec3& origin, const Vec3& direction, const OpticalDepthTable& table,
+                  double weight, Rng& rng, TrackingStats& stats, std::int64_t& events, CloudPixel& px) {
+  const size_t nw = px.radiance.size();
+  const int n = c.opt.spp;
+  Spectrum sum(nw, 0.0), sum2(nw, 0.0), x(nw, 0.0);
+  for (int k = 0; k < n; ++k) {
+    const double u = (k + rng.uniform()) / n;
+    const double t = table.distanceAt(-std::log1p(-u * weight));
+    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
+    std::fill(x.begin(), x.end(), 0.0);
+    events += tracePath(c, p, direction, weight, rng, stats, x);
+    for (size_t l = 0; l < nw; ++l) {
+      sum[l] += x[l];
+      sum2[l] += x[l] * x[l];
+    }
+  }
+  for (size_t l = 0; l < nw; ++l) {
+    const double mean = sum[l] / n;
+    px.radiance[l] = mean;
+    px.radiance_se[l] = std::sqrt(std::max(0.0, sum2[l] / n - mean * mean) / (n - 1));
+  }
+}
+
+}  // namespace
+
 CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const Vec3& origin, const Vec3& direction,
                           const Vec3& sun_direction, const CloudImageOptions& opt, const Spectrum& ambient,
                           std::uint64_t stream, TrackingStats& stats, std::int64_t& scattering_events) {
@@ -140,53 +206,18 @@ CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const 
   CloudPixel px;
   px.radiance.assign(nw, 0.0);
   px.radiance_se.assign(nw, 0.0);
-  const OpticalDepthTable table = opticalDepthTable(field, origin, direction, opt.step_m, opt.tau_stop, opt.tracking, stats);
+  const OpticalDepthTable table =
+      opticalDepthTable(field, origin, direction, opt.step_m, opt.tau_stop_view, opt.tracking, stats);
   const double tau = table.total();
-  px.transmittance = std::exp(-tau);
+  // A ray stopped at tau_stop_view is dark: T_c = 0 (the truth is below e^-tau_stop_view).
+  px.transmittance = table.truncated ? 0.0 : std::exp(-tau);
   const double weight = -std::expm1(-tau);  // 1 - T_c: the probability of a collision
   if (!(weight > 0)) return px;
-  const double albedo = field.params().albedo;
-  const int n = opt.spp;
-  std::vector<Spectrum> x(static_cast<size_t>(n), Spectrum(nw, 0.0));
-  Spectrum e(nw, 0.0);
   Rng rng(opt.seed, stream);
-  for (int k = 0; k < n; ++k) {
-    // Stratum k of the collision CDF: tau* = -ln(1 - u (1 - T_c)), u = (k + xi) / N.
-    const double u = (k + rng.uniform()) / n;
-    const double tau_star = -std::log1p(-u * weight);
-    const double t = table.distanceAt(tau_star);
-    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
-    Spectrum& xk = x[static_cast<size_t>(k)];
-    if (opt.mode == CloudImageMode::Single) {
-      if (!sunIrradiance(c, p, e)) continue;
-      const double tau_sun = opticalDepthToInfinity(field, p, sun_direction, opt.step_m, opt.tau_stop, opt.tracking, stats);
-      if (tau_sun > opt.tau_stop) continue;
-      const double f = weight * albedo * evalPhase(c.phase, mc::dot(direction, sun_direction)) * std::exp(-tau_sun);
-      for (size_t w = 0; w < nw; ++w) xk[w] = f * e[w];
-    } else {
-      scattering_events += tracePath(c, p, direction, weight, rng, stats, xk);
-    }
-  }
-  for (size_t w = 0; w < nw; ++w) {
-    double sum = 0, var = 0;
-    for (int k = 0; k < n; ++k) sum += x[static_cast<size_t>(k)][w];
-    const double mean = sum / n;
-    if (opt.mode == CloudImageMode::Single) {
-      // Paired strata: E[(X_a - X_b)^2] >= Var X_a + Var X_b, so this over-estimates the SE.
-      for (int k = 0; k + 1 < n; k += 2) {
-        const double dlt = x[static_cast<size_t>(k)][w] - x[static_cast<size_t>(k) + 1][w];
-        var += dlt * dlt;
-      }
-      px.radiance_se[w] = std::sqrt(var) / n;
-    } else {
-      for (int k = 0; k < n; ++k) {
-        const double dlt = x[static_cast<size_t>(k)][w] - mean;
-        var += dlt * dlt;
-      }
-      px.radiance_se[w] = std::sqrt(var / (static_cast<double>(n) * (n - 1)));
-    }
-    px.radiance[w] = mean;
-  }
+  if (opt.mode == CloudImageMode::Single)
+    singleScatteringRay(c, origin, direction, table, rng, stats, px);
+  else
+    pathTraceRay(c, origin, direction, table, weight, rng, stats, scattering_events, px);
   return px;
 }
 
@@ -203,7 +234,9 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
   checkOption("sun.azimuth_deg", sun.azimuth_deg, -360, 360);
   checkOption("spp", opt.spp, 2, 1e7);
   checkOption("step_m", opt.step_m, 1e-3, 1e4);
-  checkOption("tau_stop", opt.tau_stop, 1, 700);
+  checkOption("sun_step_m", opt.sun_step_m, 1e-3, 1e4);
+  checkOption("tau_stop_view", opt.tau_stop_view, 1, 700);
+  checkOption("tau_stop_sun", opt.tau_stop_sun, 1, 700);
   checkOption("tracking.max_piece_m", opt.tracking.max_piece_m, 1, 1e6);
   checkOption("tracking.rr_transmittance", opt.tracking.rr_transmittance, 1e-6, 1);
   checkOption("rr_throughput", opt.rr_throughput, 1e-6, 1);
@@ -252,7 +285,7 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
     img.stats.merge(stats[p]);
     img.scattering_events += events[p];
   }
-  img.paths = static_cast<std::int64_t>(pixels) * opt.spp;
+  img.paths = opt.mode == CloudImageMode::Full ? static_cast<std::int64_t>(pixels) * opt.spp : 0;
   img.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (img.stats.violations > 0) {
     std::ostringstream m;

@@ -9,24 +9,27 @@
 // transmittance (transmittanceToSpace, 0 where the planet hides the sun).
 //
 // The view ray's optical depth tau(t) is integrated deterministically (cloud_tracking.h,
-// 2-point Gauss-Legendre sub-steps of step_m, stopped at tau_stop): T_c = exp(-tau_total), and
-// its standard error is reported as 0 (the quadrature error is measured by step halving in the
-// tests). The first scattering point is sampled from the normalised collision density
-// sigma_t e^-tau / (1 - T_c), stratified: sample k of N has u = (k + xi) / N in the CDF, i.e.
-// tau* = -ln(1 - u (1 - T_c)), so
-//   L_c = (1 - T_c) E_u[ albedo F(x(tau*)) ],   F = p(theta) E_sun T_atm(x) T_c(x -> sun) (+ ...).
+// 2-point Gauss-Legendre sub-steps of at most step_m, stopped once tau > tau_stop_view):
+// T_c = exp(-tau_total), reported with SE 0 (its quadrature error, measured by step halving in
+// the tests, is < 1e-4 relative at the default step).
 //
-// Mode single (the checked one): orders = 1, sun only (the scene's `ambient` is ignored), with
-// T_c(x -> sun) by the same deterministic quadrature: the only randomness is the jitter xi, and
-// the standard error is the conservative paired-strata estimate
-//   SE^2 = sum over pairs (X_2m - X_2m+1)^2 / N^2      (X_k = (1 - T_c) albedo F_k).
-// Mode full: unbiased path tracing of all orders from that first vertex on: next-event
-// estimation to the sun with ratio-tracked shadow rays at every collision, phase sampling,
-// delta-tracked free flights, Russian roulette on the throughput (no depth cap; with albedo 1 a
-// path ends by leaving the vertically bounded layer), and with `ambient` the isotropic sky
-// radiance L_amb = E_up(h_mid, mu_s) / pi collected by paths whose escape ray does not hit the
-// ground (i.e. that leave the layer through its top); nothing from below. SE: the standard
-// error of the mean over the N samples (conservative: the first vertex is stratified).
+// Mode single (the checked one: orders = 1, sun only; the scene's `ambient` is ignored):
+//   L_c = albedo integral e^-tau F(x(tau)) dtau,  F = p(theta) E_sun T_atm(x) e^-tau_sun(x),
+// stratified with one stratum per view sub-step k: weight w_k = e^-tau_k - e^-tau_k+1 (exact
+// given the quadrature's tau), the point drawn inside the sub-step from its collision CDF, and
+// tau_sun(x) by the same deterministic quadrature (sub-steps of sun_step_m, to tau_stop_sun).
+// So L_c = sum_k albedo w_k F(x_k) is unbiased given the quadratures, and the standard error is
+// the conservative paired-strata estimate SE^2 = sum over pairs (X_2m - X_2m+1)^2. No `spp`:
+// the step controls the cost and the error.
+// Mode full: `spp` paths per pixel, the first collision drawn from stratum k of the view ray's
+// collision CDF, tau* = -ln(1 - u (1 - T_c)), u = (k + xi) / spp, weight 1 - T_c; then unbiased
+// path tracing of all orders: next-event estimation to the sun with ratio-tracked shadow rays
+// at every collision, phase sampling, delta-tracked free flights, Russian roulette on the
+// throughput (no depth cap; with albedo 1 a path ends by leaving the vertically bounded layer),
+// and with `ambient` the isotropic sky radiance L_amb = E_up(h_mid, mu_s) / pi collected by
+// paths whose escape ray does not hit the ground (they leave the layer through its top);
+// nothing from below. SE: the standard error of the mean over the spp paths (conservative: the
+// first vertex is stratified).
 //
 // Any majorant violation (sigma_t > sigma_maj at a tentative collision or quadrature node)
 // makes renderCloudImage throw std::runtime_error after the image, naming the count.
@@ -66,11 +69,14 @@ enum class CloudImageMode { Single, Full };
 
 struct CloudImageOptions {
   CloudImageMode mode = CloudImageMode::Single;
-  int spp = 64;               // samples (strata) per pixel, [2, 1e7]
+  int spp = 64;               // full: paths per pixel, [2, 1e7]
   std::uint64_t seed = 1;
   int threads = 0;            // 0: all cores
-  double step_m = 2.5;        // quadrature sub-step of the view and sun rays
-  double tau_stop = 40;       // optical depth beyond which a ray counts as dark (e^-40 = 4e-18)
+  double step_m = 5;          // quadrature sub-step of the view ray (and single's strata), m
+  double sun_step_m = 10;     // single: quadrature sub-step of the sun rays, m
+  double tau_stop_view = 20;  // the view ray ends once tau > this (the rest weighs < e^-20)
+  double tau_stop_sun = 30;   // a sun ray counts as dark once tau > this (T < 1e-13)
+  bool jitter = true;         // single: jittered strata (false: each stratum's CDF median)
   TrackingOptions tracking;
   double rr_throughput = 0.1; // full: roulette on the path throughput below this
   // Full mode with ambient: L_amb per wavelength; unset: computed by cloudAmbientRadiance.

@@ -23,7 +23,14 @@ UVec3 pcg3d(UVec3 v) {
 
 double hashUnit(std::uint32_t k) { return static_cast<double>(k >> 8) * 0x1.0p-24; }
 
-std::int64_t wrapLattice(std::int64_t i, std::int64_t period) { return ((i % period) + period) % period; }
+std::int64_t wrapLattice(std::int64_t i, std::int64_t period) {
+  // The lattice points of a lookup are within a period of the tile: branches, not divisions
+  // (the bake evaluates ~1000 of these per texel).
+  if (i >= 0 && i < period) return i;
+  if (i < 0 && i >= -period) return i + period;
+  if (i >= period && i < 2 * period) return i - period;
+  return ((i % period) + period) % period;
+}
 
 UVec3 seedOffset(std::uint32_t seed, const UVec3& noise) {
   return {seed + noise[0], 2u * seed + noise[1], 3u * seed + noise[2]};
@@ -85,10 +92,22 @@ double worley(const Vec3& x, std::int64_t period, const UVec3& so) {
   requirePeriod(period, "worley");
   const double fx = std::floor(x.x), fy = std::floor(x.y), fz = std::floor(x.z);
   const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy), iz = static_cast<std::int64_t>(fz);
+  const double f[3] = {x.x - fx, x.y - fy, x.z - fz};
+  // Squared distance from x to cell offset -1 / 0 / +1 along an axis: a lower bound on the
+  // distance to that cell's feature point, so cells that cannot beat the best are not hashed
+  // (the centre cell first; this changes nothing in the result, only the cost).
+  double gap2[3][3];
+  for (int a = 0; a < 3; ++a) {
+    gap2[a][0] = f[a] * f[a];
+    gap2[a][1] = 0;
+    gap2[a][2] = (1 - f[a]) * (1 - f[a]);
+  }
   double best2 = 1e300;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
+  static constexpr int kOrder[3] = {0, -1, 1};
+  for (int dz : kOrder)
+    for (int dy : kOrder)
+      for (int dx : kOrder) {
+        if (gap2[0][dx + 1] + gap2[1][dy + 1] + gap2[2][dz + 1] >= best2) continue;
         // Feature point of cell j at j + u(hash(wrap(j))): the cell index itself is not wrapped,
         // so distances are measured in the unwrapped lattice and the noise tiles with period P.
         const std::int64_t jx = ix + dx, jy = iy + dy, jz = iz + dz;
@@ -115,9 +134,17 @@ double remap(double v, double a, double b, double c, double d) { return c + (v -
 double baseNoiseValue(const Vec3& x, std::uint32_t seed) {
   const UVec3 sp = seedOffset(seed, kSPerlin), sw = seedOffset(seed, kSWorley);
   const double p01 = saturate(0.5 + 0.5 * perlinFbm({4 * x.x, 4 * x.y, 4 * x.z}, 4, 5, sp));
-  const double w4 = worleyFbm(x, 4, sw);
+  // wfbm(x, 4), wfbm(x, 8) and wfbm(x, 16) share octaves: worley at F = 4, 8, 16, 32, 64 once each.
+  double w[5];
+  for (int k = 0; k < 5; ++k) {
+    const std::int64_t f = std::int64_t{4} << k;
+    const double s = static_cast<double>(f);
+    w[k] = worley({s * x.x, s * x.y, s * x.z}, f, sw);
+  }
+  auto wfbm = [&](int k) { return 0.625 * w[k] + 0.25 * w[k + 1] + 0.125 * w[k + 2]; };
+  const double w4 = wfbm(0);
   const double pw = saturate(remap(p01, w4 - 1, 1, 0, 1));
-  const double lf = 0.625 * w4 + 0.25 * worleyFbm(x, 8, sw) + 0.125 * worleyFbm(x, 16, sw);
+  const double lf = 0.625 * w4 + 0.25 * wfbm(1) + 0.125 * wfbm(2);
   return saturate(remap(pw, lf - 1, 1, 0, 1));
 }
 
@@ -234,13 +261,15 @@ Volume2 bakeWeather(std::uint32_t seed, int threads, int size) {
   return bake2<3>(size, threads, [&](double x, double y) { return weatherValue(x, y, seed); });
 }
 
-CloudVolumes bakeCloudVolumes(std::uint32_t seed, int threads) {
+CloudVolumes bakeCloudVolumes(std::uint32_t seed, int threads, const VolumeSizes& sizes) {
+  for (int n : {sizes.base, sizes.detail, sizes.curl, sizes.weather})
+    if (n < 1 || n > 1024) throw std::invalid_argument("cloud volume sizes must be in [1, 1024] texels per axis");
   CloudVolumes v;
   v.seed = seed;
-  v.base = bakeBaseNoise(seed, threads);
-  v.detail = bakeDetailNoise(seed, threads);
-  v.curl = bakeCurlNoise(seed, threads);
-  v.weather = bakeWeather(seed, threads);
+  v.base = bakeBaseNoise(seed, threads, sizes.base);
+  v.detail = bakeDetailNoise(seed, threads, sizes.detail);
+  v.curl = bakeCurlNoise(seed, threads, sizes.curl);
+  v.weather = bakeWeather(seed, threads, sizes.weather);
   return v;
 }
 

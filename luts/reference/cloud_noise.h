@@ -7,6 +7,7 @@
 // Only the hash is integer arithmetic and agrees bit for bit with the GPU; everything else agrees
 // to float rounding and the GPU's 16F storage (the reference keeps its texels in double).
 #include <array>
+#include <compare>
 #include <cstdint>
 #include <vector>
 
@@ -99,6 +100,12 @@ Volume3 bakeBaseNoise(std::uint32_t seed, int threads, int size = kBaseNoiseSize
 Volume3 bakeDetailNoise(std::uint32_t seed, int threads, int size = kDetailNoiseSize);
 Volume2 bakeCurlNoise(std::uint32_t seed, int threads, int size = kCurlNoiseSize);
 Volume2 bakeWeather(std::uint32_t seed, int threads, int size = kWeatherSize);
-CloudVolumes bakeCloudVolumes(std::uint32_t seed, int threads);
+// Texels per axis of each volume; section 4's sizes by default (tests bake smaller ones: the
+// density is defined at any size, texel centres (i + 0.5) / N).
+struct VolumeSizes {
+  int base = kBaseNoiseSize, detail = kDetailNoiseSize, curl = kCurlNoiseSize, weather = kWeatherSize;
+  auto operator<=>(const VolumeSizes&) const = default;
+};
+CloudVolumes bakeCloudVolumes(std::uint32_t seed, int threads, const VolumeSizes& sizes = {});
 
 }  // namespace sky::ref::clouds

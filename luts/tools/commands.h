@@ -12,5 +12,7 @@ int runIrradianceCommand(int argc, char** argv);
 int runSlabCommand(int argc, char** argv);
 // sky-ref lut: bake a runtime LUT (or all of them) at the GPU's texel centres (lut_command.cpp).
 int runLutCommand(int argc, char** argv);
+// sky-ref image: reference image of a scene's cloud layer (image_command.cpp).
+int runImageCommand(int argc, char** argv);
 
 }  // namespace sky::ref::tools

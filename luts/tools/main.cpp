@@ -27,7 +27,8 @@ const Subcommand kSubcommands[] = {
     {"slab", "plane-parallel slab / semi-infinite medium by Monte Carlo (reflectance, transmittance)",
      sky::ref::tools::runSlabCommand},
     {"lut", "bake a runtime LUT (or all) at its texel centres into float EXR", sky::ref::tools::runLutCommand},
-    {"image", "render a reference image (coming)", nullptr},
+    {"image", "reference image of a scene's cloud layer (L_c, T_c and standard errors) as float EXR",
+     sky::ref::tools::runImageCommand},
 };
 
 void printHelp() {

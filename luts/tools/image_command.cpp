@@ -1,0 +1,120 @@
+// sky-ref image: the reference image of a scene's cloud layer (docs/clouds.md section 6) as a
+// float EXR: R, G, B = L_c at 680, 550, 440 nm (W m^-2 sr^-1 nm^-1), A = T_c, and the standard
+// errors of each in the channels se.R, se.G, se.B, se.A of the same file. Scanline 0 is the top
+// image row, as the GPU capture after its readback flip.
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "commands.h"
+#include "common_flags.h"
+#include "reference/cloud_scene.h"
+#include "reference/lut_file.h"
+
+namespace sky::ref::tools {
+
+namespace {
+
+LutImage toExrImage(const CloudImage& img) {
+  LutImage out;
+  out.width = img.width;
+  out.height = img.height;
+  out.channels = 8;
+  const size_t pixels = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
+  const size_t nw = img.wavelengths_nm.size();
+  out.values.assign(pixels * 8, 0.0);
+  for (size_t p = 0; p < pixels; ++p) {
+    for (size_t w = 0; w < 3; ++w) {
+      out.values[p * 8 + w] = img.radiance[p * nw + w];
+      out.values[p * 8 + 4 + w] = img.radiance_se[p * nw + w];
+    }
+    out.values[p * 8 + 3] = img.transmittance[p];
+    out.values[p * 8 + 7] = 0.0;  // T_c by deterministic quadrature (error: tests, step halving)
+  }
+  return out;
+}
+
+}  // namespace
+
+int runImageCommand(int argc, char** argv) {
+  ArgParser p("image",
+              "--scene FILE --out FILE.exr [--width W] [--height H] [--projection perspective|equirect] "
+              "[--mode single|full] [--spp N] [--seed S] [--threads N] [--step M] [--sun-step M] [--quiet]",
+              "Reference image of the scene's cloud layer alone: per pixel the in-scattered radiance L_c\n"
+              "(R, G, B at 680, 550, 440 nm, W m^-2 sr^-1 nm^-1) and the view-ray transmittance T_c (A),\n"
+              "with standard errors in channels se.R, se.G, se.B, se.A (se.A = 0: T_c by quadrature).\n"
+              "--mode single: single scattering of the sun, deterministic transmittances, one stratum\n"
+              "per view sub-step (--step; the scene's ambient is ignored); SE from paired strata.\n"
+              "--mode full: --spp paths per pixel of all orders (sun by ratio-tracked NEE, the scene's\n"
+              "ambient sky light if enabled); SE of the mean. The scene's width, height and\n"
+              "projection apply unless overridden. Prints the cost on stderr.");
+  p.option("--scene", "FILE", "JSON scene file (engine scene format, its \"clouds\" object)");
+  p.option("--out", "FILE.exr", "output EXR (written to a temporary file renamed into place)");
+  p.option("--width", "W", "image width in pixels, [1, 8192]", "the scene's");
+  p.option("--height", "H", "image height in pixels, [1, 8192]", "the scene's");
+  p.option("--projection", "perspective|equirect", "camera projection", "the scene's");
+  p.option("--mode", "single|full", "estimator", "single");
+  p.option("--spp", "N", "full: paths per pixel, [2, 10000000]", "64");
+  p.option("--seed", "S", "random seed, [0, 9e15]", "1");
+  p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
+  p.option("--step", "M", "quadrature sub-step of the view ray in m, [0.01, 1000]", "5");
+  p.option("--sun-step", "M", "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "10");
+  p.toggle("--no-jitter", "single: each stratum at its CDF median (deterministic; SE then not meaningful)");
+  p.toggle("--quiet", "no progress lines on stderr");
+  if (!p.parse(argc, argv)) return 0;
+  if (!p.has("--scene")) throw UsageError("--scene is required (a JSON scene file)");
+  if (!p.has("--out")) throw UsageError("--out is required (an .exr file)");
+
+  sky::Scene scene;
+  try {
+    scene = sky::loadSceneFile(p.text("--scene"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--scene " + p.text("--scene") + ": " + e.what());
+  }
+  scene.width = static_cast<int>(p.integer("--width", 1, 8192, scene.width));
+  scene.height = static_cast<int>(p.integer("--height", 1, 8192, scene.height));
+  if (p.has("--projection"))
+    scene.camera.projection = sky::parseProjection(p.choice("--projection", {"perspective", "equirect"}, ""));
+
+  CloudImageOptions o;
+  o.mode = p.choice("--mode", {"single", "full"}, "single") == "full" ? CloudImageMode::Full : CloudImageMode::Single;
+  o.spp = static_cast<int>(p.integer("--spp", 2, 10000000, 64));
+  o.seed = static_cast<std::uint64_t>(p.integer("--seed", 0, 9000000000000000L, 1));
+  o.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
+  o.step_m = p.number("--step", 0.01, 1000, o.step_m);
+  o.sun_step_m = p.number("--sun-step", 0.01, 1000, o.sun_step_m);
+  if (o.mode == CloudImageMode::Single && p.has("--spp"))
+    throw UsageError("--spp applies to --mode full (single integrates every view sub-step, see --step)");
+  if (o.mode == CloudImageMode::Full && p.has("--sun-step"))
+    throw UsageError("--sun-step applies to --mode single (full ratio-tracks its shadow rays)");
+  o.progress = !p.has("--quiet");
+  o.jitter = !p.has("--no-jitter");
+  if (o.mode == CloudImageMode::Single && scene.clouds.ambient && o.progress)
+    std::fprintf(stderr, "sky-ref image: mode single ignores clouds.ambient (sun single scattering only)\n");
+
+  CloudImage img;
+  try {
+    img = renderSceneClouds(scene, o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--scene " + p.text("--scene") + ": " + e.what());
+  }
+  const double pixels = static_cast<double>(img.width) * img.height;
+  writeLutExr(p.text("--out"), toExrImage(img), {"R", "G", "B", "A", "se.R", "se.G", "se.B", "se.A"},
+              {{"image_rows", "scanline 0 = top image row (pixel centres, GPU capture order)"},
+               {"mode", o.mode == CloudImageMode::Full ? "full" : "single"},
+               {"spp", o.mode == CloudImageMode::Full ? std::to_string(o.spp) : "-"},
+               {"step_m", std::to_string(o.step_m)},
+               {"seed", std::to_string(o.seed)},
+               {"wavelengths_nm", "R=680 G=550 B=440"},
+               {"units", "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"}});
+  std::fprintf(stderr,
+               "sky-ref image: %dx%d %s, %d spp (full only), %.2f s; per pixel: %.1f tentative collisions, %.1f density "
+               "evaluations; %.2f scattering events per path; majorant violations: 0\n",
+               img.width, img.height, o.mode == CloudImageMode::Full ? "full" : "single", o.spp, img.seconds,
+               static_cast<double>(img.stats.tentative_collisions) / pixels,
+               static_cast<double>(img.stats.density_evaluations) / pixels,
+               img.paths > 0 ? static_cast<double>(img.scattering_events) / static_cast<double>(img.paths) : 0.0);
+  return 0;
+}
+
+}  // namespace sky::ref::tools
