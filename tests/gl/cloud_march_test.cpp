@@ -121,6 +121,10 @@ TEST_F(CloudMarchTest, StiffCasesAreFiniteAndBounded) {
       {"layer at the ground", [](Scene& s) { s.clouds.bottom_m = 0; s.clouds.top_m = 800; s.camera.altitude_m = 100; }},
       {"half resolution", [](Scene& s) { s.clouds.quality.resolution_scale = 0.5; }},
       {"equirect", [](Scene& s) { s.camera.projection = Projection::Equirect; }},
+      {"terrain in front (CLOUD_OPAQUE)", [](Scene& s) {
+         s.terrain.enabled = true; s.terrain.cells = 16; s.camera.altitude_m = 3000; s.camera.pitch_deg = -10;
+       }},
+      {"per-pixel sky march", [](Scene& s) { s.sky.method = SkyMethod::PerPixel; }},
   };
   for (const StiffCase& c : cases) {
     Scene s = smallCloudScene(24, 14);
@@ -168,6 +172,41 @@ TEST_F(CloudMarchTest, CloudTopsStayLitAfterGroundSunset) {
   // Sun far below the horizon and no ambient: no light at all.
   s.sun.zenith_deg = 120;
   EXPECT_EQ(cloudImageStats(render(s)).max_radiance, 0.0f);
+}
+
+// The composite L = L_sky T_c + AP(L_c): pixels the clouds leave clear (T_c = 1) are the sky
+// exactly; opaque nearby clouds show their own radiance, dimmed and brightened by at most the
+// atmosphere in front of them.
+TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
+  Scene s = smallCloudScene(32, 18);
+  const Image layer = render(s);
+  const Image with = renderer().readRadiance();
+  const Image dist = renderer().readCloudDistance();
+  s.clouds.enabled = false;
+  renderer().setScene(s);
+  renderer().renderFrame();
+  const Image without = renderer().readRadiance();
+  int clear = 0, opaque = 0;
+  for (int y = 0; y < s.height; ++y) {
+    for (int x = 0; x < s.width; ++x) {
+      const float T = layer.at(x, y, 3);
+      for (int c = 0; c < 3; ++c) {
+        const float L_c = layer.at(x, y, c), L = with.at(x, y, c), L_sky = without.at(x, y, c);
+        if (T == 1.0f) {
+          EXPECT_EQ(L, L_sky) << x << "," << y;
+        } else if (T == 0.0f && dist.at(x, y, 0) < 5000.0f) {
+          // Within 5 km the atmosphere passes > 90% of L_c at 680 nm and adds less than the sky.
+          EXPECT_GE(L, (c == 0 ? 0.9f : 0.5f) * L_c) << x << "," << y << " channel " << c;
+          EXPECT_LE(L, L_c + L_sky) << x << "," << y << " channel " << c;
+        }
+      }
+      clear += T == 1.0f;
+      opaque += T == 0.0f && dist.at(x, y, 0) < 5000.0f;
+    }
+  }
+  std::printf("composite: %d clear and %d nearby opaque pixels checked\n", clear, opaque);
+  EXPECT_GT(clear, 0);
+  EXPECT_GT(opaque, 0);
 }
 
 // A ray that never crosses the shell does no cloud work: the sky above a layer seen from above
