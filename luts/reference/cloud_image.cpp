@@ -134,42 +134,58 @@ Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, 
 
 namespace {
 
-// Mode single: one stratum per view sub-step k (between table nodes k and k + 1), weight
-// w_k = e^-tau_k - e^-tau_k+1 (exact given the quadrature's tau), the point jittered inside the
-// stratum by its collision CDF: X_k = albedo w_k p(theta) E_sun T_atm(x) e^-tau_sun(x).
+// Mode single: the midpoint rule in the collision CDF. Sub-step k of the view table carries the
+// weight w_k = e^-tau_k - e^-tau_k+1 (exact given the quadrature's tau; sum = 1 - T_c) and F is
+// taken at its CDF median tau_k* = -ln((e^-tau_k + e^-tau_k+1) / 2):
+//   Q_h = albedo sum_k w_k F(x(tau_k*)),  F = p(theta) E_sun T_atm(x) e^-tau_sun(x).
+// The same rule on pairs of sub-steps gives Q_2h (half as many more sun rays); the rule is second
+// order (F is continuous, with kinks only), so |Q_h - Q_2h| / 3 estimates the error of Q_h.
 void singleScatteringRay(const RayContext& c, const Vec3& origin, const Vec3& direction, const OpticalDepthTable& table,
-                         Rng& rng, TrackingStats& stats, CloudPixel& px) {
+                         TrackingStats& stats, CloudPixel& px) {
   const size_t nw = px.radiance.size();
   const double albedo = c.field.params().albedo;
   const double phase = evalPhase(c.phase, mc::dot(direction, c.sun));
-  Spectrum e(nw, 0.0), prev(nw, 0.0), var(nw, 0.0);
-  bool have_prev = false;
+  Spectrum e(nw, 0.0);
+  // albedo p E T_atm e^-tau_sun at the point where the view ray's optical depth is tau.
+  auto inScatter = [&](double tau, Spectrum& out) {
+    const double t = table.distanceAt(tau);
+    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
+    std::fill(out.begin(), out.end(), 0.0);
+    if (!sunIrradiance(c, p, e)) return;
+    const double tau_sun =
+        opticalDepthToInfinity(c.field, p, c.sun, c.opt.sun_step_m, c.opt.tau_stop_sun, c.opt.tracking, stats);
+    if (tau_sun > c.opt.tau_stop_sun) return;
+    const double f = albedo * phase * std::exp(-tau_sun);
+    for (size_t l = 0; l < nw; ++l) out[l] = f * e[l];
+  };
+  Spectrum fine(nw, 0.0), coarse(nw, 0.0), f(nw, 0.0);
+  bool open_pair = false;
+  double pair_e0 = 0, pair_w = 0;
+  Spectrum pair_fine(nw, 0.0);
   for (size_t k = 0; k + 1 < table.t.size(); ++k) {
     const double tau0 = table.tau[k], tau1 = table.tau[k + 1];
     if (!(tau1 > tau0)) continue;  // empty gap between majorant segments
-    const double e0 = std::exp(-tau0), e1 = std::exp(-tau1);
-    const double w = e0 - e1;
-    // Jittered: a uniform point of the stratum's CDF; else its median (deterministic midpoint).
-    const double xi = c.opt.jitter ? rng.uniform() : 0.5;
-    const double tau_star = -std::log(e0 - xi * w);
-    const double t = table.t[k] + (tau_star - tau0) / (tau1 - tau0) * (table.t[k + 1] - table.t[k]);
-    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
-    double f = 0;
-    if (sunIrradiance(c, p, e)) {
-      const double tau_sun = opticalDepthToInfinity(c.field, p, c.sun, c.opt.sun_step_m, c.opt.tau_stop_sun,
-                                                    c.opt.tracking, stats);
-      if (tau_sun <= c.opt.tau_stop_sun) f = albedo * w * phase * std::exp(-tau_sun);
+    const double e0 = std::exp(-tau0), e1 = std::exp(-tau1), w = e0 - e1;
+    inScatter(-std::log(e0 - 0.5 * w), f);
+    for (size_t l = 0; l < nw; ++l) fine[l] += w * f[l];
+    if (!open_pair) {
+      open_pair = true;
+      pair_e0 = e0;
+      pair_w = w;
+      for (size_t l = 0; l < nw; ++l) pair_fine[l] = w * f[l];
+      continue;
     }
-    for (size_t l = 0; l < nw; ++l) {
-      const double x = f * e[l];
-      px.radiance[l] += x;
-      // Paired strata: E[(X_a - X_b)^2] >= Var X_a + Var X_b, a conservative variance.
-      if (have_prev) var[l] += (x - prev[l]) * (x - prev[l]);
-      prev[l] = x;
-    }
-    have_prev = !have_prev;
+    open_pair = false;
+    pair_w += w;
+    inScatter(-std::log(pair_e0 - 0.5 * pair_w), f);
+    for (size_t l = 0; l < nw; ++l) coarse[l] += pair_w * f[l];
   }
-  for (size_t l = 0; l < nw; ++l) px.radiance_se[l] = std::sqrt(var[l]);
+  if (open_pair)  // an unpaired last sub-step counts the same in both rules
+    for (size_t l = 0; l < nw; ++l) coarse[l] += pair_fine[l];
+  for (size_t l = 0; l < nw; ++l) {
+    px.radiance[l] = fine[l];
+    px.radiance_se[l] = std::abs(fine[l] - coarse[l]) / 3;
+  }
 }
 
 // Mode full: spp paths, the first collision from stratum k of the view ray's collision CDF.
@@ -213,11 +229,12 @@ CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const 
   px.transmittance = table.truncated ? 0.0 : std::exp(-tau);
   const double weight = -std::expm1(-tau);  // 1 - T_c: the probability of a collision
   if (!(weight > 0)) return px;
-  Rng rng(opt.seed, stream);
-  if (opt.mode == CloudImageMode::Single)
-    singleScatteringRay(c, origin, direction, table, rng, stats, px);
-  else
+  if (opt.mode == CloudImageMode::Single) {
+    singleScatteringRay(c, origin, direction, table, stats, px);
+  } else {
+    Rng rng(opt.seed, stream);
     pathTraceRay(c, origin, direction, table, weight, rng, stats, scattering_events, px);
+  }
   return px;
 }
 

@@ -15,12 +15,12 @@
 //
 // Mode single (the checked one: orders = 1, sun only; the scene's `ambient` is ignored):
 //   L_c = albedo integral e^-tau F(x(tau)) dtau,  F = p(theta) E_sun T_atm(x) e^-tau_sun(x),
-// stratified with one stratum per view sub-step k: weight w_k = e^-tau_k - e^-tau_k+1 (exact
-// given the quadrature's tau), the point drawn inside the sub-step from its collision CDF, and
-// tau_sun(x) by the same deterministic quadrature (sub-steps of sun_step_m, to tau_stop_sun).
-// So L_c = sum_k albedo w_k F(x_k) is unbiased given the quadratures, and the standard error is
-// the conservative paired-strata estimate SE^2 = sum over pairs (X_2m - X_2m+1)^2. No `spp`:
-// the step controls the cost and the error.
+// deterministic: the midpoint rule in the collision CDF with one node per view sub-step (weight
+// w_k = e^-tau_k - e^-tau_k+1, F at the sub-step's CDF median), tau_sun(x) by the same
+// quadrature (sub-steps of sun_step_m, to tau_stop_sun). radiance_se is NOT a standard error
+// here but the step-halving error estimate |Q_h - Q_2h| / 3 of this second-order rule (Q_2h:
+// the same rule on pairs of sub-steps, 50% more sun rays). No `spp`, no seed: the steps set the
+// cost and the error.
 // Mode full: `spp` paths per pixel, the first collision drawn from stratum k of the view ray's
 // collision CDF, tau* = -ln(1 - u (1 - T_c)), u = (k + xi) / spp, weight 1 - T_c; then unbiased
 // path tracing of all orders: next-event estimation to the sun with ratio-tracked shadow rays
@@ -76,7 +76,6 @@ struct CloudImageOptions {
   double sun_step_m = 10;     // single: quadrature sub-step of the sun rays, m
   double tau_stop_view = 20;  // the view ray ends once tau > this (the rest weighs < e^-20)
   double tau_stop_sun = 30;   // a sun ray counts as dark once tau > this (T < 1e-13)
-  bool jitter = true;         // single: jittered strata (false: each stratum's CDF median)
   TrackingOptions tracking;
   double rr_throughput = 0.1; // full: roulette on the path throughput below this
   // Full mode with ambient: L_amb per wavelength; unset: computed by cloudAmbientRadiance.

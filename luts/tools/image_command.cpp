@@ -1,7 +1,8 @@
 // sky-ref image: the reference image of a scene's cloud layer (docs/clouds.md section 6) as a
 // float EXR: R, G, B = L_c at 680, 550, 440 nm (W m^-2 sr^-1 nm^-1), A = T_c, and the standard
 // errors of each in the channels se.R, se.G, se.B, se.A of the same file. Scanline 0 is the top
-// image row, as the GPU capture after its readback flip.
+// image row, as the GPU capture after its readback flip. In --mode single the se.* channels hold
+// the quadrature's step-halving error estimate (deterministic), in --mode full standard errors.
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -43,8 +44,8 @@ int runImageCommand(int argc, char** argv) {
               "Reference image of the scene's cloud layer alone: per pixel the in-scattered radiance L_c\n"
               "(R, G, B at 680, 550, 440 nm, W m^-2 sr^-1 nm^-1) and the view-ray transmittance T_c (A),\n"
               "with standard errors in channels se.R, se.G, se.B, se.A (se.A = 0: T_c by quadrature).\n"
-              "--mode single: single scattering of the sun, deterministic transmittances, one stratum\n"
-              "per view sub-step (--step; the scene's ambient is ignored); SE from paired strata.\n"
+              "--mode single: single scattering of the sun by deterministic quadrature (--step,\n"
+              "--sun-step; the scene's ambient is ignored); se.* hold its step-halving error estimate.\n"
               "--mode full: --spp paths per pixel of all orders (sun by ratio-tracked NEE, the scene's\n"
               "ambient sky light if enabled); SE of the mean. The scene's width, height and\n"
               "projection apply unless overridden. Prints the cost on stderr.");
@@ -59,7 +60,6 @@ int runImageCommand(int argc, char** argv) {
   p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
   p.option("--step", "M", "quadrature sub-step of the view ray in m, [0.01, 1000]", "5");
   p.option("--sun-step", "M", "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "10");
-  p.toggle("--no-jitter", "single: each stratum at its CDF median (deterministic; SE then not meaningful)");
   p.toggle("--quiet", "no progress lines on stderr");
   if (!p.parse(argc, argv)) return 0;
   if (!p.has("--scene")) throw UsageError("--scene is required (a JSON scene file)");
@@ -83,12 +83,11 @@ int runImageCommand(int argc, char** argv) {
   o.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
   o.step_m = p.number("--step", 0.01, 1000, o.step_m);
   o.sun_step_m = p.number("--sun-step", 0.01, 1000, o.sun_step_m);
-  if (o.mode == CloudImageMode::Single && p.has("--spp"))
-    throw UsageError("--spp applies to --mode full (single integrates every view sub-step, see --step)");
+  if (o.mode == CloudImageMode::Single && (p.has("--spp") || p.has("--seed")))
+    throw UsageError("--spp and --seed apply to --mode full (single is a deterministic quadrature, see --step)");
   if (o.mode == CloudImageMode::Full && p.has("--sun-step"))
     throw UsageError("--sun-step applies to --mode single (full ratio-tracks its shadow rays)");
   o.progress = !p.has("--quiet");
-  o.jitter = !p.has("--no-jitter");
   if (o.mode == CloudImageMode::Single && scene.clouds.ambient && o.progress)
     std::fprintf(stderr, "sky-ref image: mode single ignores clouds.ambient (sun single scattering only)\n");
 
@@ -106,7 +105,9 @@ int runImageCommand(int argc, char** argv) {
                {"step_m", std::to_string(o.step_m)},
                {"seed", std::to_string(o.seed)},
                {"wavelengths_nm", "R=680 G=550 B=440"},
-               {"units", "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"}});
+               {"units", o.mode == CloudImageMode::Full
+                             ? "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"
+                             : "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: step-halving error estimates"}});
   std::fprintf(stderr,
                "sky-ref image: %dx%d %s, %d spp (full only), %.2f s; per pixel: %.1f tentative collisions, %.1f density "
                "evaluations; %.2f scattering events per path; majorant violations: 0\n",

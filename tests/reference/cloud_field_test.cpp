@@ -10,6 +10,7 @@
 #include "reference/cloud_field.h"
 #include "reference/cloud_tracking.h"
 #include "reference/rng.h"
+#include "cloud_test_util.h"
 
 namespace sky::ref {
 namespace {
@@ -20,8 +21,6 @@ CloudFieldOptions smallVolumes() {
   o.volume_sizes = {32, 16, 32, 64};
   return o;
 }
-
-Vec3 pointAt(const Vec3& o, double t, const Vec3& d) { return {o.x + t * d.x, o.y + t * d.y, o.z + t * d.z}; }
 
 TEST(CloudField, ValidationNamesTheField) {
   CloudParams p;
@@ -87,36 +86,20 @@ TEST(CloudField, DensityRangeProfileAndCoverageMonotonicity) {
 }
 
 // The bound the trackers rely on: 1e5 random points on random segments never exceed the
-// segment's majorant. Section 4's full-size volumes (the 128^3 base bake is the slow part).
+// segment's majorant (small volumes here; slow/cloud_reference_slow_test.cpp repeats it with
+// section 4's sizes).
 TEST(CloudField, MajorantBoundsDensityOnRandomSegments) {
   CloudParams p;
   p.coverage = 0.7;
   p.offset_m[0] = -3.3e6;  // far from the origin: the wrap of every lookup is exercised
   p.time_s = 1234;
-  const CloudField f(p);
-  Rng rng(6, 0);
-  double ratio_sum = 0;
-  int nonzero = 0;
-  for (int k = 0; k < 100000; ++k) {
-    const Vec3 a{rng.uniform() * 1e5 - 5e4, rng.uniform() * 1e5 - 5e4, 1300 + rng.uniform() * 3000};
-    const double len = rng.uniform() * 600;
-    const double cz = 2 * rng.uniform() - 1, phi = 2 * std::numbers::pi * rng.uniform(), sz = std::sqrt(1 - cz * cz);
-    const Vec3 d{sz * std::cos(phi), sz * std::sin(phi), cz};
-    const Vec3 b = pointAt(a, len, d);
-    const double maj = f.majorant(a, b);
-    const double sigma = f.sigmaT(pointAt(a, rng.uniform() * len, d));
-    ASSERT_LE(sigma, maj) << "segment " << k;
-    if (maj > 0) {
-      ratio_sum += sigma / maj;
-      ++nonzero;
-    }
-  }
-  ASSERT_GT(nonzero, 1000);
+  const CloudField f(p, smallVolumes());
+  const MajorantCheck c = checkMajorantOnRandomSegments(f, 100000, 6);
+  EXPECT_EQ(c.violations, 0);
+  ASSERT_GT(c.nonzero, 1000);
   // Tight enough to be useful (mean sigma / sigma_maj where the majorant is positive).
-  EXPECT_GT(ratio_sum / nonzero, 0.05);
-  // The base volume's maximum feeds the bound.
-  EXPECT_GT(f.baseMax(), 0.5);
-  EXPECT_LE(f.baseMax(), 1.0);
+  EXPECT_GT(c.mean_ratio, 0.05);
+  std::printf("majorant: mean sigma / sigma_maj %.3f over %d positive segments\n", c.mean_ratio, c.nonzero);
 }
 
 TEST(CloudField, ZeroCoverageMajorantIsZero) {

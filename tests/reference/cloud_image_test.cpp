@@ -95,11 +95,20 @@ TEST(CloudImage, SingleScatteringOfAHomogeneousSlabMatchesTheClosedForm) {
   const double p = evalPhase(cloudPhaseFunction(slab.params()), mu_s);
   const double expected = omega * p * mu_s * (std::exp(-tau) - std::exp(-tau / mu_s)) / (1 - mu_s);
   EXPECT_NEAR(img.transmittance[0], std::exp(-tau), 1e-12);
-  const double L = img.radiance[0], se = img.radiance_se[0];
-  std::printf("single slab: L %.8g expected %.8g rel diff %.2e SE %.2e\n", L, expected, (L - expected) / expected,
-              se / expected);
-  EXPECT_NEAR(L, expected, 1e-4 * expected);
-  EXPECT_LT(se, 1e-3 * expected);
+  const double L = img.radiance[0], est = img.radiance_se[0];
+  std::printf("single slab: L %.8g expected %.8g rel error %.2e, step-halving estimate %.2e\n", L, expected,
+              (L - expected) / expected, est / expected);
+  EXPECT_NEAR(L, expected, 1e-3 * expected);
+  // The error estimate of the second-order rule is honest: the actual error is within 2x of it.
+  EXPECT_LE(std::abs(L - expected), 2 * est + 1e-7 * expected);
+  EXPECT_LT(est, 1e-3 * expected);
+  // Refining the steps converges to the closed form.
+  opt.step_m = 0.5;
+  opt.sun_step_m = 0.5;
+  const CloudImage fine = renderCloudImage(vacuum(), slab, onePixel(0, 90), {60, 0}, opt);
+  std::printf("single slab, 0.5 m steps: rel error %.2e, estimate %.2e\n", (fine.radiance[0] - expected) / expected,
+              fine.radiance_se[0] / expected);
+  EXPECT_NEAR(fine.radiance[0], expected, 1e-5 * expected);
   EXPECT_EQ(img.stats.violations, 0);
 }
 
@@ -129,7 +138,7 @@ TEST_P(CloudImageFullVsSlab, NormalRadianceMatchesTheSlabPathTracer) {
   const SlabEstimate ref = pathTraceSlab(prob, so);
   CloudImageOptions opt;
   opt.mode = CloudImageMode::Full;
-  opt.spp = 40000;
+  opt.spp = 160000;
   opt.threads = 2;
   const CloudImage below = renderCloudImage(vacuum(), slab, onePixel(0, 90), {60, 0}, opt);
   const CloudImage above = renderCloudImage(vacuum(), slab, onePixel(3000, -90), {60, 0}, opt);
@@ -140,8 +149,8 @@ TEST_P(CloudImageFullVsSlab, NormalRadianceMatchesTheSlabPathTracer) {
               r_ref, r_se);
   EXPECT_NEAR(below.radiance[0], t_ref, 3.5 * std::hypot(below.radiance_se[0], t_se));
   EXPECT_NEAR(above.radiance[0], r_ref, 3.5 * std::hypot(above.radiance_se[0], r_se));
-  EXPECT_LT(below.radiance_se[0], 0.02 * t_ref);  // the comparison has power
-  EXPECT_LT(above.radiance_se[0], 0.02 * r_ref);
+  EXPECT_LT(below.radiance_se[0], 0.01 * t_ref);  // the comparison has power
+  EXPECT_LT(above.radiance_se[0], 0.01 * r_ref);
   EXPECT_NEAR(below.transmittance[0], std::exp(-tau), 1e-12);
 }
 
