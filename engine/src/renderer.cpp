@@ -16,6 +16,7 @@
 #include "clouds/cloud_march.h"
 #include "clouds/cloud_noise.h"
 #include "clouds/cloud_params.h"
+#include "clouds/cloud_shadow_map.h"
 #include "frame/bindings.h"
 #include "frame/pass_context.h"
 #include "frame/render_targets.h"
@@ -94,6 +95,7 @@ struct Renderer::Impl {
   gl::Buffer cloud_block = gl::createBuffer();
   CloudVolumes cloud_volumes;
   CloudTargets cloud_targets;
+  CloudShadowMap cloud_shadow_map;
   LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
   MultipleScatteringLuts multiple_scattering;
   AerialPerspectiveLut aerial_perspective;
@@ -147,6 +149,8 @@ struct Renderer::Impl {
     glBindTextureUnit(binding::kUnitCloudWeather, cloud_volumes.weather.id());
     glBindTextureUnit(binding::kUnitCloudLayer, cloud_targets.layer.id());
     glBindTextureUnit(binding::kUnitCloudDistance, cloud_targets.distance.id());
+    glBindTextureUnit(binding::kUnitCloudShadowDepth, cloud_shadow_map.depth.id());
+    glBindTextureUnit(binding::kUnitCloudShadowRange, cloud_shadow_map.range.id());
   }
 
   Impl(Context& c, const RendererOptions& o)
@@ -222,7 +226,7 @@ void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
   const GpuView view = makeGpuView(scene);
   glNamedBufferSubData(m.view_block.id(), 0, sizeof view, &view);
   if (scene.clouds.enabled) {
-    const GpuClouds clouds = makeGpuClouds(scene.clouds);
+    const GpuClouds clouds = makeGpuClouds(scene);
     glNamedBufferSubData(m.cloud_block.id(), 0, sizeof clouds, &clouds);
   }
   m.has_scene = true;
@@ -280,6 +284,8 @@ std::vector<PassTime> Renderer::renderFrame() {
       runCloudNoise(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
     } else if (pass.name == "cloud_weather") {
       runCloudWeather(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
+    } else if (pass.name == "cloud_shadow_map") {
+      runCloudShadowMap(m.shaders, m.scene.clouds.quality.shadow_map_size, m.cloud_shadow_map);
     } else if (pass.name == "cloud_march") {
       runCloudMarch(ctx, pass, m.cloud_targets);
     } else if (pass.name == "sky") runSkyPass(ctx, pass);
@@ -342,7 +348,8 @@ std::vector<std::string> Renderer::allocatedTextures() const {
       {"cloud_base_noise", static_cast<bool>(v.base)}, {"cloud_detail_noise", static_cast<bool>(v.detail)},
       {"cloud_curl_noise", static_cast<bool>(v.curl)}, {"cloud_weather", static_cast<bool>(v.weather)},
       {"cloud_layer", static_cast<bool>(impl_->cloud_targets.layer)},
-      {"cloud_distance", static_cast<bool>(impl_->cloud_targets.distance)}};
+      {"cloud_distance", static_cast<bool>(impl_->cloud_targets.distance)},
+      {"cloud_shadow_map", static_cast<bool>(impl_->cloud_shadow_map)}};
   for (const auto& [name, allocated] : clouds) {
     if (allocated) names.push_back(name);
   }

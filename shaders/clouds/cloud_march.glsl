@@ -20,6 +20,9 @@
 //   L += T S sigma_s (1 - exp(-sigma_t d)) / sigma_t,   T *= exp(-sigma_t d),
 // with (1 - e^-x) / sigma_t = d (1 - x/2 + x^2/6) for x = sigma_t d < 1e-3 (no 0/0).
 //
+// Sun light: a light march of quality.light_steps, or (CLOUD_SHADOW_MAP 1) the optical depth
+// from cloud_shadow_map inside its square, the light march outside it.
+//
 // Needs constants, bindings, ray_sphere, view, atmosphere_params, lut_mapping,
 // transmittance_lookup, cloud_params, cloud_density, cloud_phase and cloud_shell.
 #ifndef CLOUD_OPAQUE
@@ -30,6 +33,9 @@ const float CLOUD_COARSE_FACTOR = 2.0;
 const int CLOUD_EMPTY_TO_COARSE = 4;
 const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray adds < 1e-4 of L_c's scale
 
+#ifndef CLOUD_SHADOW_MAP
+#define CLOUD_SHADOW_MAP 0  // 1: sun optical depth from cloud_shadow_map (light march outside it)
+#endif
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D cloud_irradiance_lut;
 layout(location = 0) uniform ivec2 cloud_target_size;  // pixels of the cloud target
 #if CLOUD_OPAQUE
@@ -95,6 +101,29 @@ float cloudLightOpticalDepth(vec3 p, vec3 n, float h, vec3 s, float mu_s) {
   return tau;
 }
 
+#if CLOUD_SHADOW_MAP
+layout(binding = UNIT_CLOUD_SHADOW_DEPTH) uniform sampler3D cloud_shadow_depth;
+layout(binding = UNIT_CLOUD_SHADOW_RANGE) uniform sampler2D cloud_shadow_range;
+
+// Optical depth towards the sun from the shadow map (cloud_shadow_map.comp): the sample's
+// position (x, y) in the map's plane picks the texel's line, its distance lambda along -s the
+// slice: w = (lambda - lambda_in) / (lambda_out - lambda_in). False outside the map.
+bool cloudShadowOpticalDepth(vec3 p, vec3 s, out float tau) {
+  tau = 0.0;
+  const vec3 q = p - clouds.shadow_origin.xyz;
+  const float W = clouds.shadow_u.w;
+  const vec2 xy = vec2(dot(q, clouds.shadow_u.xyz), dot(q, clouds.shadow_v.xyz));
+  if (any(greaterThan(abs(xy), vec2(W)))) return false;
+  const vec2 uv = 0.5 + 0.5 * xy / W;  // texel centres at (i + 0.5) / N
+  const vec2 range = textureLod(cloud_shadow_range, uv, 0.0).rg;
+  const float span = range.y - range.x;
+  const float w = span > 0.0 ? clamp((-dot(q, s) - range.x) / span, 0.0, 1.0) : 0.0;
+  const float K = float(textureSize(cloud_shadow_depth, 0).z);
+  tau = textureLod(cloud_shadow_depth, vec3(uv, texelCoordFromUnit(w, K)), 0.0).r;
+  return true;
+}
+#endif
+
 // Radiance scattered towards the viewer per unit sigma_s at a cloud sample: the sun through
 // the atmosphere (transmittance LUT at the sample's altitude, 0 where the planet hides it) and
 // the clouds towards it (Wrenninge et al. 2013 octaves: extinction a^i, contribution b^i,
@@ -106,7 +135,12 @@ vec3 cloudSource(vec3 p, float h, vec3 d, vec3 s) {
   vec3 source = vec3(0.0);
   const vec3 T_atm = lookupSunTransmittance(R + h, mu_s);
   if (max(T_atm.r, max(T_atm.g, T_atm.b)) > 0.0) {
+#if CLOUD_SHADOW_MAP
+    float tau;
+    if (!cloudShadowOpticalDepth(p, s, tau)) tau = cloudLightOpticalDepth(p, n, h, s, mu_s);
+#else
     const float tau = cloudLightOpticalDepth(p, n, h, s, mu_s);
+#endif
     const float nu = dot(d, s);
     float a = 1.0, b = 1.0, c = 1.0, sum = 0.0;
     for (int i = 0; i < 8; ++i) {

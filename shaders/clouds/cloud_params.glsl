@@ -17,4 +17,7 @@ layout(std140, binding = BLOCK_CLOUDS) uniform CloudBlock {
   vec4 multiple;       // Wrenninge: x a (attenuation), y b (contribution), z c (eccentricity)
   ivec4 steps;         // x view steps, y light steps, z ms_octaves, w phase kind
   ivec4 flags;         // x ambient, y powder
+  vec4 shadow_u;       // cloud shadow map frame: xyz unit u (perpendicular to the sun), w half-width (m)
+  vec4 shadow_v;       // xyz unit v = s x u
+  vec4 shadow_origin;  // xyz the map's centre (world frame), w altitude of it (m)
 } clouds;

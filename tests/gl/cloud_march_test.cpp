@@ -209,6 +209,32 @@ TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
   EXPECT_GT(opaque, 0);
 }
 
+// The shadow map lights the clouds like the light march it replaces: both integrate the same
+// optical depth towards the sun (the map at 32 slices along 234 m texels, the march at 16
+// growing steps); they agree on the mean radiance of the sunlit clouds (printed), and the map's
+// images are bounded like the rest.
+TEST_F(CloudMarchTest, ShadowMapLightsLikeTheLightMarch) {
+  Scene s = smallCloudScene(32, 18);
+  s.clouds.ambient = false;
+  s.clouds.quality.light_steps = 16;
+  const Image march = render(s);
+  s.clouds.quality.shadow_map = true;
+  const Image map = render(s);
+  ASSERT_TRUE(renderer().plan().has("cloud_shadow_map"));
+  expectBounded(cloudImageStats(map), "shadow map");
+  double sum_march = 0, sum_map = 0;
+  for (size_t i = 0; i < map.pixels.size(); ++i) {
+    if (i % 4 == 1) {
+      sum_march += march.pixels[i];
+      sum_map += map.pixels[i];
+    }
+  }
+  std::printf("mean L_c (550 nm): light march %.4e, shadow map %.4e (ratio %.3f)\n", sum_march / (32 * 18),
+              sum_map / (32 * 18), sum_map / sum_march);
+  EXPECT_GT(sum_map, 0.0);
+  EXPECT_NEAR(sum_map / sum_march, 1.0, 0.35);
+}
+
 // A ray that never crosses the shell does no cloud work: the sky above a layer seen from above
 // is clear (T_c = 1 exactly, L_c = 0).
 TEST_F(CloudMarchTest, RaysMissingTheShellAreClear) {

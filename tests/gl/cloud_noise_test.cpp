@@ -214,9 +214,14 @@ TEST(CloudPlanTest, ListsTheCloudPassesWithTheirCostsBeforeTheComposite) {
       EXPECT_EQ(p.stage, "compute");
     }
   }
-  // Not implemented yet: refused with the field's name rather than silently ignored.
+  // The shadow map comes before the march, which then reads it.
   s.clouds.quality.shadow_map = true;
-  EXPECT_THROW(planFrame(s, {}), std::invalid_argument);
+  const FramePlan shadowed = planFrame(s, {});
+  std::vector<std::string> order;
+  for (const PlannedPass& p : shadowed.passes) order.push_back(p.name);
+  const auto sm = std::find(order.begin(), order.end(), "cloud_shadow_map");
+  ASSERT_NE(sm, order.end());
+  EXPECT_LT(sm, std::find(order.begin(), order.end(), "cloud_march"));
   s.clouds.quality.shadow_map = false;
   s.clouds.enabled = false;
   for (const PlannedPass& p : planFrame(s, {}).passes) EXPECT_EQ(p.name.rfind("cloud", 0), std::string::npos);

@@ -47,6 +47,8 @@ struct FrameCache {
 
 // View samples of cloud_march beyond quality.steps: each entry into cloud steps back once.
 inline constexpr int kCloudMarchStepBacks = 8;
+// Optical-depth slices along the sun per cloud shadow-map texel.
+inline constexpr int kCloudShadowSlices = 32;
 
 FramePlan planFrame(const Scene& scene, const OutputRequest& output, const FrameCache& cache = {});
 

@@ -22,7 +22,8 @@ DropletPhaseFit dropletPhaseFit(double d) {
           std::exp(3.62489 - 8.29288 / (d + 5.52825)), std::exp(-0.599085 / (d - 0.641583) - 0.665888)};
 }
 
-GpuClouds makeGpuClouds(const CloudsDesc& c) {
+GpuClouds makeGpuClouds(const Scene& scene) {
+  const CloudsDesc& c = scene.clouds;
   GpuClouds g{};
   auto f = [](double v) { return static_cast<float>(v); };
   g.layer[0] = f(c.bottom_m);
@@ -57,6 +58,31 @@ GpuClouds makeGpuClouds(const CloudsDesc& c) {
   g.steps[3] = c.phase == CloudPhase::Droplet ? 1 : 0;
   g.flags[0] = c.ambient ? 1 : 0;
   g.flags[1] = c.powder ? 1 : 0;
+  // Shadow map frame: u horizontal and perpendicular to the sun (the x axis when the sun is at
+  // the zenith), v = s x u; centred above the camera's ground point at mid-layer.
+  const double kDeg = 3.14159265358979323846 / 180.0;
+  const double zs = scene.sun.zenith_deg * kDeg, as = scene.sun.azimuth_deg * kDeg;
+  const double s[3] = {std::sin(zs) * std::cos(as), std::sin(zs) * std::sin(as), std::cos(zs)};
+  double u[3] = {-s[1], s[0], 0.0};
+  const double lu = std::hypot(u[0], u[1]);
+  if (lu < 1e-6) {
+    u[0] = 1;
+    u[1] = 0;
+  } else {
+    u[0] /= lu;
+    u[1] /= lu;
+  }
+  const double v[3] = {s[1] * u[2] - s[2] * u[1], s[2] * u[0] - s[0] * u[2], s[0] * u[1] - s[1] * u[0]};
+  const double h_mid = 0.5 * (c.bottom_m + c.top_m);
+  for (int i = 0; i < 3; ++i) {
+    g.shadow_u[i] = f(u[i]);
+    g.shadow_v[i] = f(v[i]);
+  }
+  g.shadow_u[3] = f(kCloudShadowHalfWidthM);
+  g.shadow_origin[0] = 0;
+  g.shadow_origin[1] = 0;
+  g.shadow_origin[2] = f(h_mid);
+  g.shadow_origin[3] = f(h_mid);
   return g;
 }
 

@@ -6,5 +6,6 @@ inline constexpr unsigned kUnitTransmittance = 0, kUnitMultipleScattering = 1, k
                           kUnitIrradiance = 3, kUnitAerialPerspective = 4, kUnitDepth = 5, kUnitPreviousOrder = 6,
                           kUnitRadiance = 7, kUnitAerialTransmittance = 8, kUnitSceneColor = 9;
 inline constexpr unsigned kUnitCloudBase = 10, kUnitCloudDetail = 11, kUnitCloudCurl = 12, kUnitCloudWeather = 13,
-                          kUnitCloudLayer = 14, kUnitCloudDistance = 15;
+                          kUnitCloudLayer = 14, kUnitCloudDistance = 15, kUnitCloudShadowDepth = 16,
+                          kUnitCloudShadowRange = 17;
 }  // namespace sky::binding

@@ -43,11 +43,6 @@ void planBruteForce(const Scene& scene, FramePlan& plan) {
 void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FramePlan& plan) {
   const CloudsDesc& c = scene.clouds;
   if (!c.enabled) return;
-  if (c.quality.shadow_map) {
-    throw std::invalid_argument(
-        "clouds.quality.shadow_map: the cloud_shadow_map pass is not implemented yet; set it false (the light "
-        "march, clouds.quality.light_steps, lights the clouds)");
-  }
   if (c.quality.reprojection) {
     throw std::invalid_argument(
         "clouds.quality.reprojection: temporal reprojection is not implemented yet; set it false");
@@ -63,6 +58,15 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
     plan.passes.push_back({"cloud_weather", "compute", {"clouds/cloud_weather.comp"}, {},
                            "clouds.seed " + seed + ": 512^2 weather map not built for it", 0, (4 + 2 + 3) * 8});
   }
+  if (c.quality.shadow_map) {
+    // (K - 1) slice intervals x 2 midpoint samples per texel.
+    const long long n = c.quality.shadow_map_size, per_texel = 2LL * (kCloudShadowSlices - 1);
+    plan.passes.push_back({"cloud_shadow_map", "compute", {"clouds/cloud_shadow_map.comp"}, {},
+                           "clouds.quality.shadow_map: " + std::to_string(n) + "^2 x " +
+                               std::to_string(kCloudShadowSlices) + " optical-depth slices from the sun, " +
+                               std::to_string(per_texel) + " density samples per texel (every frame)",
+                           0, per_texel});
+  }
   // View samples (fine steps and coarse probes, plus the step-backs); each fine step in cloud
   // marches light_steps more samples towards the sun. Loop iterations per invocation: the view
   // loop, and in each of its iterations the light loop (light_steps + 1 with its exit) and the
@@ -75,9 +79,10 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
        compute ? std::vector<std::string>{"clouds/cloud_march.comp"}
                : std::vector<std::string>{"common/fullscreen.vert", "clouds/cloud_march.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
-        {"CLOUD_OPAQUE", opaque ? "1" : "0"}},
+        {"CLOUD_OPAQUE", opaque ? "1" : "0"}, {"CLOUD_SHADOW_MAP", c.quality.shadow_map ? "1" : "0"}},
        "clouds.enabled: " + std::to_string(c.quality.steps) + " view steps x " + std::to_string(light) +
-           " light steps, " + std::to_string(c.ms_octaves) + " octave(s), " + cloudPassName(c.quality.pass) +
+           " light steps" + (c.quality.shadow_map ? " outside the shadow map" : "") + ", " +
+           std::to_string(c.ms_octaves) + " octave(s), " + cloudPassName(c.quality.pass) +
            " pass at resolution scale " + std::to_string(c.quality.resolution_scale),
        view * (1 + light), 8 + view * (1 + (light + 1) + std::min(c.ms_octaves + 1, 8))});
 }
