@@ -28,8 +28,16 @@ float baseNoise(vec3 x) {
   float p;
   PERLIN_FBM(p, 4.0 * x, 4, 5, perlin_seed)
   const float p01 = saturate(0.5 + 0.5 * p);
-  const float w4 = worleyFbm(x, 4, worley_seed);
-  const float lf = 0.625 * w4 + 0.25 * worleyFbm(x, 8, worley_seed) + 0.125 * worleyFbm(x, 16, worley_seed);
+  // wfbm(x, F) = 0.625 w_F + 0.25 w_2F + 0.125 w_4F with w_F = worley(F x, F): the three fBms
+  // share their octaves, so each of the 5 distinct Worley frequencies is evaluated once (the
+  // same float operations as worleyFbm, so the same values).
+  const float w_4 = worley(4.0 * x, 4, worley_seed), w_8 = worley(8.0 * x, 8, worley_seed);
+  const float w_16 = worley(16.0 * x, 16, worley_seed), w_32 = worley(32.0 * x, 32, worley_seed);
+  const float w_64 = worley(64.0 * x, 64, worley_seed);
+  const float w4 = 0.625 * w_4 + 0.25 * w_8 + 0.125 * w_16;
+  const float w8 = 0.625 * w_8 + 0.25 * w_16 + 0.125 * w_32;
+  const float w16 = 0.625 * w_16 + 0.25 * w_32 + 0.125 * w_64;
+  const float lf = 0.625 * w4 + 0.25 * w8 + 0.125 * w16;
   const float pw = saturate(remap(p01, w4 - 1.0, 1.0, 0.0, 1.0));
   return saturate(remap(pw, lf - 1.0, 1.0, 0.0, 1.0));
 }
@@ -37,8 +45,12 @@ float baseNoise(vec3 x) {
 // D(x) = 0.625 wfbm(x, 2) + 0.25 wfbm(x, 4) + 0.125 wfbm(x, 8).
 float detailNoise(vec3 x) {
   const uvec3 worley_seed = seedOffset(seed, S_WORLEY);
-  return 0.625 * worleyFbm(x, 2, worley_seed) + 0.25 * worleyFbm(x, 4, worley_seed) +
-         0.125 * worleyFbm(x, 8, worley_seed);
+  // The three fBms share octaves: 5 distinct Worley frequencies (see baseNoise).
+  const float w_2 = worley(2.0 * x, 2, worley_seed), w_4 = worley(4.0 * x, 4, worley_seed);
+  const float w_8 = worley(8.0 * x, 8, worley_seed), w_16 = worley(16.0 * x, 16, worley_seed);
+  const float w_32 = worley(32.0 * x, 32, worley_seed);
+  return 0.625 * (0.625 * w_2 + 0.25 * w_4 + 0.125 * w_8) + 0.25 * (0.625 * w_4 + 0.25 * w_8 + 0.125 * w_16) +
+         0.125 * (0.625 * w_8 + 0.25 * w_16 + 0.125 * w_32);
 }
 
 // psi(x, y) = pfbm((4x, 4y, 0.5), 4, 3): the stream function whose curl distorts the detail.

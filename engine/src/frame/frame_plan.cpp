@@ -49,10 +49,10 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
   }
   const std::string seed = std::to_string(c.seed);
   if (cache.cloud_noise_seed != c.seed) {
-    // Per base texel: 5 Perlin octaves x 8 corners and 9 Worley evaluations x 27 cells.
+    // Per base texel: 5 Perlin octaves x 8 corners and 5 distinct Worley frequencies x 27 cells.
     plan.passes.push_back({"cloud_noise", "compute", {"clouds/cloud_noise.comp"}, {},
                            "clouds.seed " + seed + ": base 128^3, detail 32^3 and curl 128^2 noise not built for it",
-                           0, 5 * 8 + 9 * 27});
+                           0, 5 * 8 + 5 * 27});
   }
   if (cache.cloud_weather_seed != c.seed) {
     plan.passes.push_back({"cloud_weather", "compute", {"clouds/cloud_weather.comp"}, {},
