@@ -123,8 +123,18 @@ Vec3 cloudPixelDirection(const CloudCamera& cam, const CloudSun& sun, int i, int
 }
 
 Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, double sun_zenith_deg, int threads) {
+  // A coarser grid than the solver's default: one irradiance at one sun angle needs far less
+  // than the full LUT range. Measured for earth at h = 2750 m, sun zenith 60: 6 s instead of
+  // 200 s, E_up within 0.07% / 0.12% / 0.16% (680 / 550 / 440 nm) of the default grid.
   OrdersOptions o;
   o.threads = threads;
+  o.grid.n_r = 16;
+  o.grid.n_mu_s = 16;
+  o.grid.n_mu_half = 12;
+  o.grid.n_phi = 13;
+  o.table_r = 64;
+  o.table_x = 128;
+  o.table_sun_u = 256;
   const ScatteringOrdersSolver solver(atm, o);
   const SkyIrradiance e = solver.irradiance(0.5 * (params.bottom_m + params.top_m), sun_zenith_deg * kDeg);
   Spectrum l(e.diffuse.size());

@@ -11,7 +11,7 @@
 // The view ray's optical depth tau(t) is integrated deterministically (cloud_tracking.h,
 // 2-point Gauss-Legendre sub-steps of at most step_m, stopped once tau > tau_stop_view):
 // T_c = exp(-tau_total), reported with SE 0 (its quadrature error, measured by step halving in
-// the tests, is < 1e-4 relative at the default step).
+// the tests, is ~1e-4 relative at the default step).
 //
 // Mode single (the checked one: orders = 1, sun only; the scene's `ambient` is ignored):
 //   L_c = albedo integral e^-tau F(x(tau)) dtau,  F = p(theta) E_sun T_atm(x) e^-tau_sun(x),
@@ -72,8 +72,8 @@ struct CloudImageOptions {
   int spp = 64;               // full: paths per pixel, [2, 1e7]
   std::uint64_t seed = 1;
   int threads = 0;            // 0: all cores
-  double step_m = 5;          // quadrature sub-step of the view ray (and single's strata), m
-  double sun_step_m = 10;     // single: quadrature sub-step of the sun rays, m
+  double step_m = 10;         // quadrature sub-step of the view ray (single: its nodes), m
+  double sun_step_m = 20;     // single: quadrature sub-step of the sun rays, m
   double tau_stop_view = 20;  // the view ray ends once tau > this (the rest weighs < e^-20)
   double tau_stop_sun = 30;   // a sun ray counts as dark once tau > this (T < 1e-13)
   TrackingOptions tracking;
@@ -96,7 +96,9 @@ struct CloudImage {
 };
 
 // L_amb = E_up(h_mid, sun zenith) / pi: the diffuse sky irradiance on a horizontal plane at the
-// layer's mid altitude from the converged orders solver (scattering_orders.h).
+// layer's mid altitude from the converged orders solver (scattering_orders.h, a coarser grid than
+// its default: within 0.2% of it). One value per image: the sun zenith is the scene's, at the
+// camera's vertical (curvature changes it by ~1e-3 rad per 6 km of distance; not modelled).
 Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, double sun_zenith_deg, int threads);
 
 // Throws std::invalid_argument on bad options (field and range named) and std::runtime_error

@@ -4,38 +4,16 @@
 // image row, as the GPU capture after its readback flip. In --mode single the se.* channels hold
 // the quadrature's step-halving error estimate (deterministic), in --mode full standard errors.
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
 #include "commands.h"
 #include "common_flags.h"
 #include "reference/cloud_scene.h"
-#include "reference/lut_file.h"
+#include "reference/cloud_image_file.h"
 
 namespace sky::ref::tools {
-
-namespace {
-
-LutImage toExrImage(const CloudImage& img) {
-  LutImage out;
-  out.width = img.width;
-  out.height = img.height;
-  out.channels = 8;
-  const size_t pixels = static_cast<size_t>(img.width) * static_cast<size_t>(img.height);
-  const size_t nw = img.wavelengths_nm.size();
-  out.values.assign(pixels * 8, 0.0);
-  for (size_t p = 0; p < pixels; ++p) {
-    for (size_t w = 0; w < 3; ++w) {
-      out.values[p * 8 + w] = img.radiance[p * nw + w];
-      out.values[p * 8 + 4 + w] = img.radiance_se[p * nw + w];
-    }
-    out.values[p * 8 + 3] = img.transmittance[p];
-    out.values[p * 8 + 7] = 0.0;  // T_c by deterministic quadrature (error: tests, step halving)
-  }
-  return out;
-}
-
-}  // namespace
 
 int runImageCommand(int argc, char** argv) {
   ArgParser p("image",
@@ -58,12 +36,16 @@ int runImageCommand(int argc, char** argv) {
   p.option("--spp", "N", "full: paths per pixel, [2, 10000000]", "64");
   p.option("--seed", "S", "random seed, [0, 9e15]", "1");
   p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
-  p.option("--step", "M", "quadrature sub-step of the view ray in m, [0.01, 1000]", "5");
-  p.option("--sun-step", "M", "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "10");
+  p.option("--step", "M", "quadrature sub-step of the view ray in m, [0.01, 1000]", "10");
+  p.option("--sun-step", "M", "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "20");
   p.toggle("--quiet", "no progress lines on stderr");
   if (!p.parse(argc, argv)) return 0;
   if (!p.has("--scene")) throw UsageError("--scene is required (a JSON scene file)");
   if (!p.has("--out")) throw UsageError("--out is required (an .exr file)");
+  {  // fail before minutes of rendering, not after
+    const std::filesystem::path dir = std::filesystem::absolute(p.text("--out")).parent_path();
+    if (!std::filesystem::is_directory(dir)) throw UsageError("--out: no directory '" + dir.string() + "'");
+  }
 
   sky::Scene scene;
   try {
@@ -98,12 +80,12 @@ int runImageCommand(int argc, char** argv) {
     throw UsageError("--scene " + p.text("--scene") + ": " + e.what());
   }
   const double pixels = static_cast<double>(img.width) * img.height;
-  writeLutExr(p.text("--out"), toExrImage(img), {"R", "G", "B", "A", "se.R", "se.G", "se.B", "se.A"},
-              {{"image_rows", "scanline 0 = top image row (pixel centres, GPU capture order)"},
-               {"mode", o.mode == CloudImageMode::Full ? "full" : "single"},
+  writeCloudImageExr(p.text("--out"), img,
+              {{"mode", o.mode == CloudImageMode::Full ? "full" : "single"},
                {"spp", o.mode == CloudImageMode::Full ? std::to_string(o.spp) : "-"},
                {"step_m", std::to_string(o.step_m)},
-               {"seed", std::to_string(o.seed)},
+               {"seed", o.mode == CloudImageMode::Full ? std::to_string(o.seed) : "-"},
+               {"sun_step_m", o.mode == CloudImageMode::Single ? std::to_string(o.sun_step_m) : "-"},
                {"wavelengths_nm", "R=680 G=550 B=440"},
                {"units", o.mode == CloudImageMode::Full
                              ? "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "reference/cloud_image.h"
+#include "reference/cloud_image_file.h"
 #include "reference/slab_path_tracer.h"
 
 namespace sky::ref {
@@ -98,10 +100,10 @@ TEST(CloudImage, SingleScatteringOfAHomogeneousSlabMatchesTheClosedForm) {
   const double L = img.radiance[0], est = img.radiance_se[0];
   std::printf("single slab: L %.8g expected %.8g rel error %.2e, step-halving estimate %.2e\n", L, expected,
               (L - expected) / expected, est / expected);
-  EXPECT_NEAR(L, expected, 1e-3 * expected);
+  EXPECT_NEAR(L, expected, 5e-3 * expected);  // 10 nodes over the slab at the default step
   // The error estimate of the second-order rule is honest: the actual error is within 2x of it.
   EXPECT_LE(std::abs(L - expected), 2 * est + 1e-7 * expected);
-  EXPECT_LT(est, 1e-3 * expected);
+  EXPECT_LT(est, 5e-3 * expected);
   // Refining the steps converges to the closed form.
   opt.step_m = 0.5;
   opt.sun_step_m = 0.5;
@@ -254,6 +256,31 @@ TEST(CloudImage, BadOptionsNameTheField) {
   Atmosphere earthish = vacuum();
   earthish.bottom_radius_m = 6360e3;  // the field was made for R = 1e9
   EXPECT_THROW(renderCloudImage(earthish, slab, onePixel(0, 90), {60, 0}, opt), std::invalid_argument);
+}
+
+TEST(CloudImage, ExrRoundTripKeepsChannelsAndRowOrder) {
+  CloudImage img;
+  img.width = 3;
+  img.height = 2;
+  img.wavelengths_nm = {680, 550, 440};
+  for (int p = 0; p < 6; ++p) {
+    for (int w = 0; w < 3; ++w) {
+      img.radiance.push_back(0.1 * p + 0.01 * w);
+      img.radiance_se.push_back(1e-4 * (p + 1) + 1e-5 * w);
+    }
+    img.transmittance.push_back(p / 6.0);
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / "cloud_image_roundtrip_test.exr").string();
+  writeCloudImageExr(path, img);
+  const CloudImage back = readCloudImageExr(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.width, 3);
+  ASSERT_EQ(back.height, 2);
+  for (size_t k = 0; k < img.radiance.size(); ++k) {
+    EXPECT_NEAR(back.radiance[k], img.radiance[k], 1e-7 * (1 + img.radiance[k]));
+    EXPECT_NEAR(back.radiance_se[k], img.radiance_se[k], 1e-9);
+  }
+  for (size_t k = 0; k < img.transmittance.size(); ++k) EXPECT_NEAR(back.transmittance[k], img.transmittance[k], 1e-7);
 }
 
 }  // namespace
