@@ -181,7 +181,7 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
     if (p.loop_iterations > kLlvmpipeLoopLimit) {
       const std::string knobs =
           p.name == "cloud_march"
-              ? "for cloud_march: 8 + (clouds.quality.steps + 8) * (clouds.quality.light_steps + 2 + "
+              ? "for cloud_march: (clouds.quality.steps + 8) * (clouds.quality.light_steps + 2 + "
                 "min(clouds.ms_octaves + 1, 8)) must be <= 65535: lower clouds.quality.steps or clouds.quality.light_steps"
               : "for brute_force_sky: primary_steps * (light_steps + 1) + light_steps must be <= 65535";
       throw std::invalid_argument(p.name + " needs " + std::to_string(p.loop_iterations) +

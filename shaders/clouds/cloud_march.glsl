@@ -4,12 +4,13 @@
 // between camera and clouds), their grey transmittance T_c, and the transmittance-weighted
 // cloud distance t_c = int t dT / int dT (where aerial perspective is applied).
 //
-// Stepping: fine steps grow with the distance s marched along the shell, dt(s) = m + k s, from
-// m = min(layer thickness, shell length) / quality.steps (a vertical ray's step), with k chosen
-// so that quality.steps fine steps cover the shell length L exactly:
-//   (m / k) ((1 + k)^N - 1) = L   (k = 0 when N m = L),
-// so clouds near the camera are resolved while rays grazing the layer for hundreds of km still
-// reach its end. In empty space the march probes coarse steps (2 dt) with the base shape only
+// Stepping: fine steps grow geometrically with the distance t from the camera,
+//   dt(t) = c (t + b),  b = layer thickness,  c = ln((t_end + b) / (t_start + b)) / quality.steps,
+// so quality.steps fine steps cover the shell from its first entry t_start to its last exit
+// t_end (a gap below the layer is skipped, not stepped), each step a similar fraction of its
+// distance (a pixel's footprint grows the same way), floored near the camera by b: a camera
+// inside the layer resolves the cloud it is in, and a ray grazing the layer for hundreds of km
+// still reaches its end. In empty space the march probes coarse steps (2 dt) with the base shape only
 // (erosion only lowers rho: a zero there is a zero of rho); a probe that finds cloud steps back
 // to the start of its coarse step and marches fine from there; 4 empty fine steps in a row
 // return to coarse. Each probe and fine step costs one density sample; the loop runs at most
@@ -54,17 +55,6 @@ struct CloudSample {
 float cloudAltitudeAt(float R, float h0, float mu, float t) {
   const float A = h0 * (2.0 * R + h0) + t * (2.0 * (R + h0) * mu + t);
   return A / (sqrt(max(R * R + A, 0.0)) + R);
-}
-
-// The growth k of the fine step dt(s) = m + k s for N steps over length L (see above), by the
-// fixed point k <- (L k / m + 1)^(1/N) - 1 started above the root at (L / m)^(1/N) - 1: it
-// decreases monotonically (rate ~ (1 + k) / (N k) < 1), so k never falls below the root and the
-// steps always reach the end. Uniform steps (k = 0) when L <= 1.5 N m.
-float cloudStepGrowth(float L, float m, float N) {
-  if (L <= 1.5 * N * m) return 0.0;
-  float k = pow(L / m, 1.0 / N) - 1.0;
-  for (int i = 0; i < 8; ++i) k = pow(L * k / m + 1.0, 1.0 / N) - 1.0;
-  return k;
 }
 
 // (1 - exp(-sigma_t d)) / sigma_t with its series for small sigma_t d.
@@ -178,16 +168,10 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
   const float mu = d.z;
   const CloudSegments shell = cloudShellSegments(R, h0, mu, clouds.layer.x, clouds.layer.y, t_max);
   if (shell.count == 0) return result;  // no cloud work for rays that never cross the shell
-  float total = 0.0;
-  for (int k = 0; k < 2; ++k) {
-    if (k < shell.count) total += shell.seg[k].y - shell.seg[k].x;
-  }
   const int steps = clouds.steps.x;
-  const float N = float(steps);
-  float m = min(clouds.layer.y - clouds.layer.x, total) / N;
-  const float k = cloudStepGrowth(total, m, N);
-  if (k == 0.0) m = total / N;
-  float marched = 0.0;  // s: distance covered along the shell so far
+  const float b = clouds.layer.y - clouds.layer.x;
+  const float t_end = shell.seg[shell.count - 1].y;
+  const float c = log((t_end + b) / (shell.seg[0].x + b)) / float(steps);
   const vec3 o = vec3(0.0, 0.0, h0);
   int segment = 0;
   float t = shell.seg[0].x;
@@ -202,13 +186,12 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       t = shell.seg[segment].x;
     }
     const float seg_end = shell.seg[segment].y;
-    const float fine = m + k * marched;
+    const float fine = c * (t + b);
     if (!fine_mode) {
       const float dt = min(CLOUD_COARSE_FACTOR * fine, seg_end - t);
       const float tm = t + 0.5 * dt;
       if (cloudDensity(o + tm * d, cloudAltitudeAt(R, h0, mu, tm), false) <= 0.0) {
         t += dt;
-        marched += dt;
         continue;
       }
       fine_mode = true;  // stay at t: step back to the start of the probed coarse step
@@ -240,7 +223,6 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       fine_mode = false;
     }
     t += dt;
-    marched += dt;
   }
   result.radiance = L;
   result.transmittance = clamp(T, 0.0, 1.0);

@@ -211,8 +211,9 @@ TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
 
 // The shadow map lights the clouds like the light march it replaces: both integrate the same
 // optical depth towards the sun (the map at 32 slices along 234 m texels, the march at 16
-// growing steps); they agree on the mean radiance of the sunlit clouds (printed), and the map's
-// images are bounded like the rest.
+// growing steps); they agree on the mean radiance of the sunlit clouds to the map's blur
+// (measured: the map 20-32% darker; bilinear texels average tau, and exp(-mean tau) <=
+// mean exp(-tau)), and the map's images are bounded like the rest.
 TEST_F(CloudMarchTest, ShadowMapLightsLikeTheLightMarch) {
   Scene s = smallCloudScene(32, 18);
   s.clouds.ambient = false;
@@ -232,7 +233,8 @@ TEST_F(CloudMarchTest, ShadowMapLightsLikeTheLightMarch) {
   std::printf("mean L_c (550 nm): light march %.4e, shadow map %.4e (ratio %.3f)\n", sum_march / (32 * 18),
               sum_map / (32 * 18), sum_map / sum_march);
   EXPECT_GT(sum_map, 0.0);
-  EXPECT_NEAR(sum_map / sum_march, 1.0, 0.35);
+  EXPECT_GT(sum_map / sum_march, 0.55);
+  EXPECT_LT(sum_map / sum_march, 1.2);
 }
 
 // A ray that never crosses the shell does no cloud work: the sky above a layer seen from above

@@ -70,7 +70,7 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
   // View samples (fine steps and coarse probes, plus the step-backs); each fine step in cloud
   // marches light_steps more samples towards the sun. Loop iterations per invocation: the view
   // loop, and in each of its iterations the light loop (light_steps + 1 with its exit) and the
-  // octave loop (ms_octaves + 1), counted as if none were unrolled; 8 more for the step growth.
+  // octave loop (ms_octaves + 1), counted as if none were unrolled.
   const long long view = c.quality.steps + kCloudMarchStepBacks;
   const long long light = c.quality.light_steps;
   const bool compute = c.quality.pass == CloudPass::Compute;
@@ -84,7 +84,7 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
            " light steps" + (c.quality.shadow_map ? " outside the shadow map" : "") + ", " +
            std::to_string(c.ms_octaves) + " octave(s), " + cloudPassName(c.quality.pass) +
            " pass at resolution scale " + std::to_string(c.quality.resolution_scale),
-       view * (1 + light), 8 + view * (1 + (light + 1) + std::min(c.ms_octaves + 1, 8))});
+       view * (1 + light), view * (1 + (light + 1) + std::min(c.ms_octaves + 1, 8))});
 }
 
 void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
