@@ -90,10 +90,12 @@ int runImageCommand(int argc, char** argv) {
                {"units", o.mode == CloudImageMode::Full
                              ? "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"
                              : "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: step-halving error estimates"}});
+  const std::string samples = o.mode == CloudImageMode::Full ? std::to_string(o.spp) + " paths per pixel"
+                                                             : "step " + std::to_string(o.step_m) + " m";
   std::fprintf(stderr,
-               "sky-ref image: %dx%d %s, %d spp (full only), %.2f s; per pixel: %.1f tentative collisions, %.1f density "
+               "sky-ref image: %dx%d %s (%s), %.2f s; per pixel: %.1f tentative collisions, %.1f density "
                "evaluations; %.2f scattering events per path; majorant violations: 0\n",
-               img.width, img.height, o.mode == CloudImageMode::Full ? "full" : "single", o.spp, img.seconds,
+               img.width, img.height, o.mode == CloudImageMode::Full ? "full" : "single", samples.c_str(), img.seconds,
                static_cast<double>(img.stats.tentative_collisions) / pixels,
                static_cast<double>(img.stats.density_evaluations) / pixels,
                img.paths > 0 ? static_cast<double>(img.scattering_events) / static_cast<double>(img.paths) : 0.0);

@@ -111,6 +111,15 @@ TEST(CloudImage, SingleScatteringOfAHomogeneousSlabMatchesTheClosedForm) {
   std::printf("single slab, 0.5 m steps: rel error %.2e, estimate %.2e\n", (fine.radiance[0] - expected) / expected,
               fine.radiance_se[0] / expected);
   EXPECT_NEAR(fine.radiance[0], expected, 1e-5 * expected);
+  // Seen from above at the nadir (reflection): depth z below the top sees the camera through
+  // e^-sigma z and the sun through e^-sigma z / mu_s, cos theta = dot(down, sun) = -mu_s:
+  //   L = omega p(-mu_s) E (1 - e^-tau (1 + 1/mu_s)) / (1 + 1/mu_s).
+  const CloudImage above = renderCloudImage(vacuum(), slab, onePixel(3000, -90), {60, 0}, opt);
+  const double p_back = evalPhase(cloudPhaseFunction(slab.params()), -mu_s);
+  const double expected_r = omega * p_back * (1 - std::exp(-tau * (1 + 1 / mu_s))) / (1 + 1 / mu_s);
+  std::printf("single slab from above: L %.8g expected %.8g rel error %.2e, estimate %.2e\n", above.radiance[0],
+              expected_r, (above.radiance[0] - expected_r) / expected_r, above.radiance_se[0] / expected_r);
+  EXPECT_NEAR(above.radiance[0], expected_r, 1e-5 * expected_r);
   EXPECT_EQ(img.stats.violations, 0);
 }
 
