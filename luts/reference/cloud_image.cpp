@@ -147,55 +147,27 @@ namespace {
 // Mode single: the midpoint rule in the collision CDF. Sub-step k of the view table carries the
 // weight w_k = e^-tau_k - e^-tau_k+1 (exact given the quadrature's tau; sum = 1 - T_c) and F is
 // taken at its CDF median tau_k* = -ln((e^-tau_k + e^-tau_k+1) / 2):
-//   Q_h = albedo sum_k w_k F(x(tau_k*)),  F = p(theta) E_sun T_atm(x) e^-tau_sun(x).
-// The same rule on pairs of sub-steps gives Q_2h (half as many more sun rays); the rule is second
-// order (F is continuous, with kinks only), so |Q_h - Q_2h| / 3 estimates the error of Q_h.
-void singleScatteringRay(const RayContext& c, const Vec3& origin, const Vec3& direction, const OpticalDepthTable& table,
-                         TrackingStats& stats, CloudPixel& px) {
-  const size_t nw = px.radiance.size();
+//   Q = albedo sum_k w_k F(x(tau_k*)),  F = p(theta) E_sun T_atm(x) e^-tau_sun(x),
+// tau_sun by the sun-ray quadrature with sub-steps of sun_step_m.
+Spectrum singleScatteringQuadrature(const RayContext& c, const Vec3& origin, const Vec3& direction,
+                                    const OpticalDepthTable& table, double sun_step_m, TrackingStats& stats) {
+  const size_t nw = c.atm.wavelengths_nm.size();
   const double albedo = c.field.params().albedo;
   const double phase = evalPhase(c.phase, mc::dot(direction, c.sun));
-  Spectrum e(nw, 0.0);
-  // albedo p E T_atm e^-tau_sun at the point where the view ray's optical depth is tau.
-  auto inScatter = [&](double tau, Spectrum& out) {
-    const double t = table.distanceAt(tau);
-    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
-    std::fill(out.begin(), out.end(), 0.0);
-    if (!sunIrradiance(c, p, e)) return;
-    const double tau_sun =
-        opticalDepthToInfinity(c.field, p, c.sun, c.opt.sun_step_m, c.opt.tau_stop_sun, c.opt.tracking, stats);
-    if (tau_sun > c.opt.tau_stop_sun) return;
-    const double f = albedo * phase * std::exp(-tau_sun);
-    for (size_t l = 0; l < nw; ++l) out[l] = f * e[l];
-  };
-  Spectrum fine(nw, 0.0), coarse(nw, 0.0), f(nw, 0.0);
-  bool open_pair = false;
-  double pair_e0 = 0, pair_w = 0;
-  Spectrum pair_fine(nw, 0.0);
+  Spectrum e(nw, 0.0), q(nw, 0.0);
   for (size_t k = 0; k + 1 < table.t.size(); ++k) {
     const double tau0 = table.tau[k], tau1 = table.tau[k + 1];
     if (!(tau1 > tau0)) continue;  // empty gap between majorant segments
     const double e0 = std::exp(-tau0), e1 = std::exp(-tau1), w = e0 - e1;
-    inScatter(-std::log(e0 - 0.5 * w), f);
-    for (size_t l = 0; l < nw; ++l) fine[l] += w * f[l];
-    if (!open_pair) {
-      open_pair = true;
-      pair_e0 = e0;
-      pair_w = w;
-      for (size_t l = 0; l < nw; ++l) pair_fine[l] = w * f[l];
-      continue;
-    }
-    open_pair = false;
-    pair_w += w;
-    inScatter(-std::log(pair_e0 - 0.5 * pair_w), f);
-    for (size_t l = 0; l < nw; ++l) coarse[l] += pair_w * f[l];
+    const double t = table.distanceAt(-std::log(e0 - 0.5 * w));
+    const Vec3 p{origin.x + t * direction.x, origin.y + t * direction.y, origin.z + t * direction.z};
+    if (!sunIrradiance(c, p, e)) continue;
+    const double tau_sun = opticalDepthToInfinity(c.field, p, c.sun, sun_step_m, c.opt.tau_stop_sun, c.opt.tracking, stats);
+    if (tau_sun > c.opt.tau_stop_sun) continue;
+    const double f = albedo * w * phase * std::exp(-tau_sun);
+    for (size_t l = 0; l < nw; ++l) q[l] += f * e[l];
   }
-  if (open_pair)  // an unpaired last sub-step counts the same in both rules
-    for (size_t l = 0; l < nw; ++l) coarse[l] += pair_fine[l];
-  for (size_t l = 0; l < nw; ++l) {
-    px.radiance[l] = fine[l];
-    px.radiance_se[l] = std::abs(fine[l] - coarse[l]) / 3;
-  }
+  return q;
 }
 
 // Mode full: spp paths, the first collision from stratum k of the view ray's collision CDF.
@@ -234,17 +206,26 @@ CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const 
   px.radiance_se.assign(nw, 0.0);
   const OpticalDepthTable table =
       opticalDepthTable(field, origin, direction, opt.step_m, opt.tau_stop_view, opt.tracking, stats);
-  const double tau = table.total();
   // A ray stopped at tau_stop_view is dark: T_c = 0 (the truth is below e^-tau_stop_view).
-  px.transmittance = table.truncated ? 0.0 : std::exp(-tau);
-  const double weight = -std::expm1(-tau);  // 1 - T_c: the probability of a collision
-  if (!(weight > 0)) return px;
+  auto transmittance = [](const OpticalDepthTable& tb) { return tb.truncated ? 0.0 : std::exp(-tb.total()); };
+  px.transmittance = transmittance(table);
   if (opt.mode == CloudImageMode::Single) {
-    singleScatteringRay(c, origin, direction, table, stats, px);
-  } else {
-    Rng rng(opt.seed, stream);
-    pathTraceRay(c, origin, direction, table, weight, rng, stats, scattering_events, px);
+    // Step halving: the whole computation again with both steps doubled (a quarter of the cost
+    // more); every part of it (view tau, the CDF midpoint rule, sun tau) is second order in the
+    // step where the integrands have kinks (texel boundaries, saturate), so |Q_h - Q_2h| / 3
+    // estimates the error of Q_h.
+    const OpticalDepthTable coarse_table =
+        opticalDepthTable(field, origin, direction, 2 * opt.step_m, opt.tau_stop_view, opt.tracking, stats);
+    px.transmittance_se = std::abs(px.transmittance - transmittance(coarse_table)) / 3;
+    px.radiance = singleScatteringQuadrature(c, origin, direction, table, opt.sun_step_m, stats);
+    const Spectrum coarse = singleScatteringQuadrature(c, origin, direction, coarse_table, 2 * opt.sun_step_m, stats);
+    for (size_t l = 0; l < nw; ++l) px.radiance_se[l] = std::abs(px.radiance[l] - coarse[l]) / 3;
+    return px;
   }
+  const double weight = -std::expm1(-table.total());  // 1 - T_c: the probability of a collision
+  if (!(weight > 0)) return px;
+  Rng rng(opt.seed, stream);
+  pathTraceRay(c, origin, direction, table, weight, rng, stats, scattering_events, px);
   return px;
 }
 
@@ -288,6 +269,7 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
   img.radiance.assign(pixels * nw, 0.0);
   img.radiance_se.assign(pixels * nw, 0.0);
   img.transmittance.assign(pixels, 1.0);
+  img.transmittance_se.assign(pixels, 0.0);
   std::vector<TrackingStats> stats(pixels);
   std::vector<std::int64_t> events(pixels, 0);
   const Vec3 origin{0, 0, cam.altitude_m};
@@ -304,6 +286,7 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
       img.radiance_se[p * nw + w] = px.radiance_se[w];
     }
     img.transmittance[p] = px.transmittance;
+    img.transmittance_se[p] = px.transmittance_se;
     const size_t k = ++done;
     if (opt.progress && k % std::max<size_t>(1, pixels / 10) == 0)
       std::fprintf(stderr, "[cloud image] %zu / %zu pixels\n", k, pixels);

@@ -9,18 +9,18 @@
 // transmittance (transmittanceToSpace, 0 where the planet hides the sun).
 //
 // The view ray's optical depth tau(t) is integrated deterministically (cloud_tracking.h,
-// 2-point Gauss-Legendre sub-steps of at most step_m, stopped once tau > tau_stop_view):
-// T_c = exp(-tau_total), reported with SE 0 (its quadrature error, measured by step halving in
-// the tests, is ~1e-4 relative at the default step).
+// 2-point Gauss-Legendre sub-steps of at most step_m, stopped once tau > tau_stop_view, then
+// T_c = 0): T_c = exp(-tau_total). Its error: single mode, the step-halving estimate below;
+// full mode 0 (the same quadrature; ~1e-4 relative at the default step, tests).
 //
 // Mode single (the checked one: orders = 1, sun only; the scene's `ambient` is ignored):
 //   L_c = albedo integral e^-tau F(x(tau)) dtau,  F = p(theta) E_sun T_atm(x) e^-tau_sun(x),
 // deterministic: the midpoint rule in the collision CDF with one node per view sub-step (weight
 // w_k = e^-tau_k - e^-tau_k+1, F at the sub-step's CDF median), tau_sun(x) by the same
-// quadrature (sub-steps of sun_step_m, to tau_stop_sun). radiance_se is NOT a standard error
-// here but the step-halving error estimate |Q_h - Q_2h| / 3 of this second-order rule (Q_2h:
-// the same rule on pairs of sub-steps, 50% more sun rays). No `spp`, no seed: the steps set the
-// cost and the error.
+// quadrature (sub-steps of sun_step_m, to tau_stop_sun). radiance_se and transmittance_se are NOT
+// standard errors here but the step-halving error estimates |Q_h - Q_2h| / 3 of this
+// second-order scheme, Q_2h the whole computation with both steps doubled (25% more cost). No
+// `spp`, no seed: the steps set the cost and the error.
 // Mode full: `spp` paths per pixel, the first collision drawn from stratum k of the view ray's
 // collision CDF, tau* = -ln(1 - u (1 - T_c)), u = (k + xi) / spp, weight 1 - T_c; then unbiased
 // path tracing of all orders: next-event estimation to the sun with ratio-tracked shadow rays
@@ -87,7 +87,8 @@ struct CloudImage {
   int width = 0, height = 0;
   std::vector<double> wavelengths_nm;
   std::vector<double> radiance, radiance_se;  // ((j * width + i) * wavelengths + w)
-  std::vector<double> transmittance;          // T_c per pixel, j * width + i (SE 0: quadrature)
+  std::vector<double> transmittance;          // T_c per pixel, j * width + i
+  std::vector<double> transmittance_se;       // its error estimate (single: step halving; full: 0)
   Spectrum ambient_radiance;                  // L_amb used (empty: none)
   TrackingStats stats;
   double seconds = 0;
@@ -109,7 +110,7 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
 // One pixel's estimate (the image is made of these; tests call it for single rays).
 struct CloudPixel {
   Spectrum radiance, radiance_se;
-  double transmittance = 1;
+  double transmittance = 1, transmittance_se = 0;
 };
 CloudPixel renderCloudRay(const Atmosphere& atm, const CloudField& field, const Vec3& origin, const Vec3& direction,
                           const Vec3& sun_direction, const CloudImageOptions& options, const Spectrum& ambient,

@@ -19,6 +19,7 @@ void writeCloudImageExr(const std::string& path, const CloudImage& img, const Lu
       out.values[p * 8 + 4 + w] = img.radiance_se[p * nw + w];
     }
     out.values[p * 8 + 3] = img.transmittance[p];
+    out.values[p * 8 + 7] = img.transmittance_se.empty() ? 0.0 : img.transmittance_se[p];
   }
   LutAttributes attrs = attributes;
   attrs.emplace_back("image_rows", "scanline 0 = top image row (pixel centres, GPU capture order)");
@@ -34,12 +35,14 @@ CloudImage readCloudImageExr(const std::string& path) {
   img.radiance.resize(pixels * 3);
   img.radiance_se.resize(pixels * 3);
   img.transmittance.resize(pixels);
+  img.transmittance_se.resize(pixels);
   for (size_t p = 0; p < pixels; ++p) {
     for (size_t w = 0; w < 3; ++w) {
       img.radiance[p * 3 + w] = in.values[p * 8 + w];
       img.radiance_se[p * 3 + w] = in.values[p * 8 + 4 + w];
     }
     img.transmittance[p] = in.values[p * 8 + 3];
+    img.transmittance_se[p] = in.values[p * 8 + 7];
   }
   return img;
 }

@@ -2,7 +2,7 @@
 // Cloud reference images as float EXR (lut_file.h underneath, so written atomically): channels
 // R, G, B = L_c at the image's three wavelengths (W m^-2 sr^-1 nm^-1), A = T_c, and se.R, se.G,
 // se.B, se.A their error estimates (mode full: standard errors; mode single: the quadrature's
-// step-halving estimate; se.A = 0, T_c is a quadrature). Scanline 0 is the top image row.
+// step-halving estimates, se.A included; full: se.A = 0). Scanline 0 is the top image row.
 #include <string>
 
 #include "cloud_image.h"

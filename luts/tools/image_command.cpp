@@ -1,8 +1,9 @@
 // sky-ref image: the reference image of a scene's cloud layer (docs/clouds.md section 6) as a
-// float EXR: R, G, B = L_c at 680, 550, 440 nm (W m^-2 sr^-1 nm^-1), A = T_c, and the standard
-// errors of each in the channels se.R, se.G, se.B, se.A of the same file. Scanline 0 is the top
-// image row, as the GPU capture after its readback flip. In --mode single the se.* channels hold
-// the quadrature's step-halving error estimate (deterministic), in --mode full standard errors.
+// float EXR (cloud_image_file.h): R, G, B = L_c at 680, 550, 440 nm (W m^-2 sr^-1 nm^-1),
+// A = T_c, and the error of each in the channels se.R, se.G, se.B, se.A of the same file:
+// --mode single the quadrature's step-halving error estimate (deterministic), --mode full
+// standard errors (se.A = 0). Scanline 0 is the top image row, as the GPU capture after its
+// readback flip.
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -21,7 +22,7 @@ int runImageCommand(int argc, char** argv) {
               "[--mode single|full] [--spp N] [--seed S] [--threads N] [--step M] [--sun-step M] [--quiet]",
               "Reference image of the scene's cloud layer alone: per pixel the in-scattered radiance L_c\n"
               "(R, G, B at 680, 550, 440 nm, W m^-2 sr^-1 nm^-1) and the view-ray transmittance T_c (A),\n"
-              "with standard errors in channels se.R, se.G, se.B, se.A (se.A = 0: T_c by quadrature).\n"
+              "with error estimates in channels se.R, se.G, se.B, se.A (full: se.A = 0).\n"
               "--mode single: single scattering of the sun by deterministic quadrature (--step,\n"
               "--sun-step; the scene's ambient is ignored); se.* hold its step-halving error estimate.\n"
               "--mode full: --spp paths per pixel of all orders (sun by ratio-tracked NEE, the scene's\n"
