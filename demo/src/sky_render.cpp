@@ -44,6 +44,8 @@ const std::vector<FlagSpec> kFlags = {
     {"--cloud-pass", true, false, "cloud march as a fragment|compute pass (scenes with clouds.enabled)"},
     {"--cloud-steps", true, false, "cloud march view steps [1, 1024] (clouds.quality.steps)"},
     {"--cloud-light-steps", true, false, "cloud march sun light steps [0, 64] (clouds.quality.light_steps)"},
+    {"--cloud-reprojection", true, false,
+     "cloud temporal reprojection: 0 off, or march 1 of 1|4|16 pixels per frame (clouds.quality.reprojection)"},
     {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
     {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
     {"--plan", false, false, "print the frame plan and exit without rendering"},
@@ -111,6 +113,12 @@ sky::Scene sceneFromArgs(const sky::cli::Args& args) {
   }
   if (args.has("--cloud-steps")) s.clouds.quality.steps = args.integer("--cloud-steps", 1, 1024);
   if (args.has("--cloud-light-steps")) s.clouds.quality.light_steps = args.integer("--cloud-light-steps", 0, 64);
+  if (args.has("--cloud-reprojection")) {
+    const int n = args.integer("--cloud-reprojection", 0, 16);
+    if (n != 0 && n != 1 && n != 4 && n != 16) throw UsageError("--cloud-reprojection must be 0, 1, 4 or 16");
+    s.clouds.quality.reprojection = n != 0;
+    if (n != 0) s.clouds.quality.reprojection_pixels = n;
+  }
   if (args.has("--method")) {
     try {
       s.sky.method = sky::parseSkyMethod(args.str("--method"));

@@ -16,6 +16,7 @@
 #include "clouds/cloud_march.h"
 #include "clouds/cloud_noise.h"
 #include "clouds/cloud_params.h"
+#include "clouds/cloud_reprojection.h"
 #include "clouds/cloud_shadow_map.h"
 #include "frame/bindings.h"
 #include "frame/pass_context.h"
@@ -95,6 +96,7 @@ struct Renderer::Impl {
   gl::Buffer cloud_block = gl::createBuffer();
   CloudVolumes cloud_volumes;
   CloudTargets cloud_targets;
+  CloudReprojection cloud_reprojection;  // clouds.quality.reprojection: history and blue-noise jitter
   CloudShadowMap cloud_shadow_map;
   LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
   MultipleScatteringLuts multiple_scattering;
@@ -147,8 +149,11 @@ struct Renderer::Impl {
     glBindTextureUnit(binding::kUnitCloudDetail, cloud_volumes.detail.id());
     glBindTextureUnit(binding::kUnitCloudCurl, cloud_volumes.curl.id());
     glBindTextureUnit(binding::kUnitCloudWeather, cloud_volumes.weather.id());
-    glBindTextureUnit(binding::kUnitCloudLayer, cloud_targets.layer.id());
-    glBindTextureUnit(binding::kUnitCloudDistance, cloud_targets.distance.id());
+    // The composite reads the resolved full-resolution layer under reprojection.
+    const bool resolved = cloud_reprojection.resolvedLayer() != 0;
+    glBindTextureUnit(binding::kUnitCloudLayer, resolved ? cloud_reprojection.resolvedLayer() : cloud_targets.layer.id());
+    glBindTextureUnit(binding::kUnitCloudDistance,
+                      resolved ? cloud_reprojection.resolvedAux() : cloud_targets.distance.id());
     glBindTextureUnit(binding::kUnitCloudShadowDepth, cloud_shadow_map.depth.id());
     glBindTextureUnit(binding::kUnitCloudShadowRange, cloud_shadow_map.range.id());
   }
@@ -157,6 +162,7 @@ struct Renderer::Impl {
       : context(c),
         shaders(o.shader_dir.empty() ? gl::defaultShaderRoot() : o.shader_dir),
         timers(o.synchronous_timing) {
+    cloud_reprojection.setJitter(o.cloud_jitter);
     glNamedBufferStorage(atmosphere_block.id(), sizeof(GpuAtmosphere), nullptr, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(view_block.id(), sizeof(GpuView), nullptr, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(post_block.id(), sizeof(GpuPost), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -287,7 +293,9 @@ std::vector<PassTime> Renderer::renderFrame() {
     } else if (pass.name == "cloud_shadow_map") {
       runCloudShadowMap(m.shaders, m.scene.clouds.quality.shadow_map_size, m.cloud_shadow_map);
     } else if (pass.name == "cloud_march") {
-      runCloudMarch(ctx, pass, m.cloud_targets);
+      runCloudMarch(ctx, pass, m.cloud_targets, m.cloud_reprojection.beginFrame(m.scene, pass, m.atmosphereLutsKey()));
+    } else if (pass.name == "cloud_reprojection") {
+      m.cloud_reprojection.resolve(ctx, pass, m.cloud_targets);
     } else if (pass.name == "sky") runSkyPass(ctx, pass);
     else if (pass.name == "tonemap") runTonemap(ctx, pass);
     else throw std::logic_error("no driver for planned pass " + pass.name);
@@ -308,12 +316,16 @@ Image Renderer::readRadiance() const {
 Image Renderer::readCloudLayer() const {
   const CloudTargets& t = impl_->cloud_targets;
   if (!t) throw std::logic_error("readCloudLayer: no cloud frame rendered (clouds.enabled false?)");
+  const CloudReprojection& r = impl_->cloud_reprojection;
+  if (r.resolvedLayer()) return readTexture(r.resolvedLayer(), r.width(), r.height(), 4);
   return readTexture(t.layer.id(), t.width, t.height, 4);
 }
 
 Image Renderer::readCloudDistance() const {
   const CloudTargets& t = impl_->cloud_targets;
   if (!t) throw std::logic_error("readCloudDistance: no cloud frame rendered (clouds.enabled false?)");
+  const CloudReprojection& r = impl_->cloud_reprojection;
+  if (r.resolvedAux()) return readTexture(r.resolvedAux(), r.width(), r.height(), 1);
   return readTexture(t.distance.id(), t.width, t.height, 1);
 }
 
@@ -349,6 +361,8 @@ std::vector<std::string> Renderer::allocatedTextures() const {
       {"cloud_curl_noise", static_cast<bool>(v.curl)}, {"cloud_weather", static_cast<bool>(v.weather)},
       {"cloud_layer", static_cast<bool>(impl_->cloud_targets.layer)},
       {"cloud_distance", static_cast<bool>(impl_->cloud_targets.distance)},
+      {"cloud_blue_noise", impl_->cloud_reprojection.blueNoiseAllocated()},
+      {"cloud_history", impl_->cloud_reprojection.historyAllocated()},
       {"cloud_shadow_map", static_cast<bool>(impl_->cloud_shadow_map)}};
   for (const auto& [name, allocated] : clouds) {
     if (allocated) names.push_back(name);

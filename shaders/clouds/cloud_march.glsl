@@ -39,6 +39,7 @@ const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray add
 #endif
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D cloud_irradiance_lut;
 layout(location = 0) uniform ivec2 cloud_target_size;  // pixels of the cloud target
+#include "cloud_jitter.glsl"
 #if CLOUD_OPAQUE
 layout(binding = UNIT_DEPTH) uniform sampler2D cloud_scene_depth;
 #endif
@@ -189,7 +190,7 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
     const float fine = c * (t + b);
     if (!fine_mode) {
       const float dt = min(CLOUD_COARSE_FACTOR * fine, seg_end - t);
-      const float tm = t + 0.5 * dt;
+      const float tm = t + cloud_step_fraction * dt;  // jittered (cloud_jitter.glsl)
       if (cloudDensity(o + tm * d, cloudAltitudeAt(R, h0, mu, tm), false) <= 0.0) {
         t += dt;
         continue;
@@ -199,7 +200,7 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       continue;
     }
     const float dt = min(fine, seg_end - t);
-    const float tm = t + 0.5 * dt;
+    const float tm = t + cloud_step_fraction * dt;  // jittered (cloud_jitter.glsl)
     const vec3 p = o + tm * d;
     const float h = cloudAltitudeAt(R, h0, mu, tm);
     const float rho = cloudDensity(p, h, true);
@@ -232,8 +233,11 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
 
 // The cloud target's pixel whose centre is `frag` (in cloud-target pixels): its view direction
 // is that of the same point of the full image (resolution_scale < 1 makes the target smaller).
+// Under reprojection the texel stands for one pixel of its block (cloud_jitter.glsl).
 CloudSample marchCloudPixel(vec2 frag) {
-  const vec2 full = frag / vec2(cloud_target_size) * view.viewport;
+  const vec2 pixel = cloudMarchedPixel(frag);
+  cloud_step_fraction = cloudStepFraction(pixel);
+  const vec2 full = pixel / vec2(cloud_block.zw) * view.viewport;
   const vec3 d = viewDirection(full);
   float t_max = 1e30;
 #if CLOUD_OPAQUE

@@ -50,6 +50,7 @@ struct VolumeImage {
 struct RendererOptions {
   std::string shader_dir;    // empty: the default shader root
   bool synchronous_timing = true;  // glFinish around passes so cpu_ms is meaningful
+  bool cloud_jitter = true;  // false: the cloud march samples its steps' midpoints (tests)
 };
 
 class Renderer {
@@ -83,7 +84,8 @@ class Renderer {
   // The clouds of the last frame at full precision (a scene with clouds.enabled): the cloud
   // target, rows top to bottom like readRadiance, at the cloud resolution (resolution_scale):
   // channels (L_c rgb in W m^-2 sr^-1 nm^-1, T_c); and the transmittance-weighted cloud
-  // distance in m (1 channel, 0 where T_c = 1).
+  // distance in m (1 channel, 0 where T_c = 1). Under clouds.quality.reprojection: the
+  // resolved full-resolution layer of cloud_reprojection.
   Image readCloudLayer() const;
   Image readCloudDistance() const;
   // A cloud noise volume as generated (cloud_base_noise, cloud_detail_noise, cloud_curl_noise,

@@ -139,6 +139,7 @@ struct CloudsDesc {
   double ms_attenuation = 0.5, ms_contribution = 0.5, ms_eccentricity = 0.5;  // Wrenninge a, b, c in (0, 1]
   bool powder = false;
   CloudQuality quality;
+  bool operator==(const CloudsDesc&) const = default;
 };
 
 struct Scene {

@@ -35,6 +35,13 @@ void ensureTargets(CloudTargets& t, int w, int h) {
   t.height = h;
 }
 
+// Uniforms of shaders/clouds/cloud_jitter.glsl.
+void setSamplingUniforms(GLuint program, const CloudMarchSampling& s) {
+  glProgramUniform4i(program, 10, s.pixel_x, s.pixel_y, s.full_width, s.full_height);
+  glProgramUniform2f(program, 11, s.jitter_shift, s.jitter ? 1.0f : 0.0f);
+  glBindTextureUnit(kUnitCloudBlueNoise, s.blue_noise);
+}
+
 }  // namespace
 
 void cloudTargetSize(const Scene& scene, int& width, int& height) {
@@ -43,13 +50,14 @@ void cloudTargetSize(const Scene& scene, int& width, int& height) {
   height = std::max(1, static_cast<int>(std::ceil(scene.height * s)));
 }
 
-void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets) {
-  int w = 0, h = 0;
-  cloudTargetSize(ctx.scene, w, h);
+void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets,
+                   const CloudMarchSampling& sampling) {
+  const int w = sampling.width, h = sampling.height;
   ensureTargets(targets, w, h);
   if (pass.stage == "compute") {
     const GLuint program = ctx.shaders.program({"", "", pass.shaders.at(0), pass.defines});
     glProgramUniform2i(program, 0, w, h);
+    setSamplingUniforms(program, sampling);
     glUseProgram(program);
     glBindImageTexture(0, targets.layer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     glBindImageTexture(1, targets.distance.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
@@ -60,6 +68,7 @@ void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targ
   }
   const GLuint program = fragmentProgram(ctx, pass);
   glProgramUniform2i(program, 0, w, h);
+  setSamplingUniforms(program, sampling);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targets.framebuffer.id());

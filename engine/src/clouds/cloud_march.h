@@ -4,6 +4,7 @@
 // a = T_c, and the transmittance-weighted cloud distance (m) beside it. Needs the atmosphere,
 // view and cloud blocks, the transmittance and irradiance LUTs and the cloud volumes bound.
 #include "frame/pass_context.h"
+#include "clouds/cloud_sampling.h"
 #include "gl/handles.h"
 
 namespace sky {
@@ -19,6 +20,9 @@ struct CloudTargets {
 // Size of the cloud target for an image of width x height at resolution_scale.
 void cloudTargetSize(const Scene& scene, int& width, int& height);
 
-void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets);
+// Marches `sampling`'s target (the full-resolution cloud target, or one pixel of every
+// reprojection block) with its jitter.
+void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets,
+                   const CloudMarchSampling& sampling);
 
 }  // namespace sky

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "clouds/cloud_reprojection_plan.h"
+
 namespace sky {
 
 bool FramePlan::has(const std::string& name) const {
@@ -43,10 +45,6 @@ void planBruteForce(const Scene& scene, FramePlan& plan) {
 void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FramePlan& plan) {
   const CloudsDesc& c = scene.clouds;
   if (!c.enabled) return;
-  if (c.quality.reprojection) {
-    throw std::invalid_argument(
-        "clouds.quality.reprojection: temporal reprojection is not implemented yet; set it false");
-  }
   const std::string seed = std::to_string(c.seed);
   if (cache.cloud_noise_seed != c.seed) {
     // Per base texel: 5 Perlin octaves x 8 corners and 5 distinct Worley frequencies x 27 cells.
@@ -85,6 +83,7 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
            std::to_string(c.ms_octaves) + " octave(s), " + cloudPassName(c.quality.pass) +
            " pass at resolution scale " + std::to_string(c.quality.resolution_scale),
        view * (1 + light), view * (1 + (light + 1) + std::min(c.ms_octaves + 1, 8))});
+  planCloudReprojection(scene, plan);  // reprojection: 1 of N pixels, then the resolve pass
 }
 
 void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
