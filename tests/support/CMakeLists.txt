@@ -1,13 +1,13 @@
 # The converged all-orders CPU reference, answered for a list of queries and cached on disk in the
 # build tree: shared by the GL accuracy tests and sky-bench, so whichever runs first pays the ~35 s
 # precompute and the other reads the cache (the key hashes atmosphere, solver options, queries).
-add_library(sky_test_reference STATIC reference_cache.cpp reference_queries.cpp)
+add_library(sky_test_reference STATIC reference_cache.cpp reference_queries.cpp cloud_reference_cache.cpp)
 target_include_directories(sky_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sky_test_reference PUBLIC SKY_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
-target_link_libraries(sky_test_reference PUBLIC sky_ref PRIVATE sky_warnings)
+target_link_libraries(sky_test_reference PUBLIC sky_ref sky_scene PRIVATE sky_warnings)
 
-# One solver precompute for every query set, before the tests that read them (FIXTURES_REQUIRED
-# reference_cache), instead of one per test process.
+# One solver precompute for every query set, and every cloud reference image, before the tests
+# that read them (FIXTURES_REQUIRED reference_cache), instead of one per test process.
 add_executable(sky_reference_cache_fill reference_cache_fill.cpp)
 target_link_libraries(sky_reference_cache_fill PRIVATE sky_test_reference sky_ref sky_warnings)
 add_test(NAME reference.cache_fill COMMAND sky_reference_cache_fill)

@@ -1,0 +1,217 @@
+// cloud_march against the CPU reference (luts/reference/cloud_*, docs/clouds.md): the noise
+// volumes texel by texel, and the single-scattering cloud layer pixel by pixel against the
+// reference's single-scattering image of the same scene (exact transmittances), in physical
+// units. Issue 5's gate: relative RMSE <= 2% where the cloud is visible, at about 160x90.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cloud_reference_cache.h"
+#include "cloud_reference_scenes.h"
+#include "reference/cloud_scene.h"
+#include "cloud_test_scene.h"
+#include "gl_test_env.h"
+#include "reference/cloud_noise.h"
+#include "sky/image.h"
+#include "sky/renderer.h"
+
+namespace sky::test {
+namespace {
+
+// The checked configuration (cloud_reference_scenes.h), with the GPU quality the gate needs:
+// measured on the high-sun scene (EGL, llvmpipe), relative RMSE 5.6% at 192 x 16 steps, 1.85%
+// at 512 x 48 (mean signed +1.2%: the light march's coarse far steps err on tau at random, and
+// e^-tau is convex, so T_sun comes out high on average).
+Scene singleScatteringScene(int width, int height) {
+  Scene s = singleScatteringCloudScene(width, height);
+  s.clouds.quality.steps = 512;
+  s.clouds.quality.light_steps = 48;
+  return s;
+}
+
+class CloudMarchReferenceTest : public GlTest {
+ protected:
+  static void SetUpTestSuite() { renderer_ = std::make_unique<Renderer>(glContext()); }
+  static void TearDownTestSuite() { renderer_.reset(); }
+  static Renderer& renderer() { return *renderer_; }
+
+ private:
+  static std::unique_ptr<Renderer> renderer_;
+};
+std::unique_ptr<Renderer> CloudMarchReferenceTest::renderer_;
+
+struct VolumeDiff {
+  double max_abs = 0, max_rel = 0;  // rel: over texels with |ref| > 1e-3
+  size_t count = 0;
+};
+
+// Every GPU texel against the CPU bake at the same texel centre. Both evaluate the same
+// functions (float against double); the GPU stores 16F, which rounds by at most 2^-11 relative
+// (2^-25 absolute below 2^-14).
+template <typename At>
+VolumeDiff compareVolume(const VolumeImage& gpu, int channels, At ref_at) {
+  VolumeDiff d;
+  for (int z = 0; z < gpu.depth; ++z) {
+    for (int y = 0; y < gpu.height; ++y) {
+      for (int x = 0; x < gpu.width; ++x) {
+        for (int c = 0; c < channels; ++c) {
+          const double g = gpu.at(x, y, z, c), r = ref_at(x, y, z, c);
+          const double e = std::abs(g - r);
+          d.max_abs = std::max(d.max_abs, e);
+          if (std::abs(r) > 1e-3) d.max_rel = std::max(d.max_rel, e / std::abs(r));
+          ++d.count;
+        }
+      }
+    }
+  }
+  return d;
+}
+
+TEST_F(CloudMarchReferenceTest, NoiseVolumesMatchTheCpuBakeTexelByTexel) {
+  Scene s = smallCloudScene(8, 4);
+  renderer().setScene(s);
+  renderer().renderFrame();
+  const auto start = std::chrono::steady_clock::now();
+  const ref::clouds::CloudVolumes cpu = ref::clouds::bakeCloudVolumes(static_cast<std::uint32_t>(s.clouds.seed), 0);
+  std::printf("CPU bake of the four volumes: %.1f s\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+
+  struct Case {
+    const char* name;
+    VolumeDiff diff;
+  };
+  const VolumeImage base = renderer().readCloudVolume("cloud_base_noise");
+  const VolumeImage detail = renderer().readCloudVolume("cloud_detail_noise");
+  const VolumeImage curl = renderer().readCloudVolume("cloud_curl_noise");
+  const VolumeImage weather = renderer().readCloudVolume("cloud_weather");
+  ASSERT_EQ(base.width, cpu.base.n);
+  ASSERT_EQ(detail.width, cpu.detail.n);
+  ASSERT_EQ(curl.width, cpu.curl.n);
+  ASSERT_EQ(weather.width, cpu.weather.n);
+  const Case cases[] = {
+      {"cloud_base_noise", compareVolume(base, 1, [&](int x, int y, int z, int c) { return cpu.base.texel(x, y, z, c); })},
+      {"cloud_detail_noise", compareVolume(detail, 1, [&](int x, int y, int z, int c) { return cpu.detail.texel(x, y, z, c); })},
+      {"cloud_curl_noise", compareVolume(curl, 2, [&](int x, int y, int, int c) { return cpu.curl.texel(x, y, c); })},
+      {"cloud_weather", compareVolume(weather, 3, [&](int x, int y, int, int c) { return cpu.weather.texel(x, y, c); })},
+  };
+  for (const Case& c : cases) {
+    std::printf("%-20s %9zu values: max |gpu - cpu| %.3e, max relative (|cpu| > 1e-3) %.3e\n", c.name, c.diff.count,
+                c.diff.max_abs, c.diff.max_rel);
+    // The 16F store: llvmpipe converts by truncation (measured: errors reach one ulp, not half),
+    // so a texel may lose up to 2^-10 of its value, and values below 1 up to 2^-11 absolute;
+    // float evaluation adds ~1e-6. 5% headroom on both.
+    EXPECT_LT(c.diff.max_rel, 1.05 * std::ldexp(1.0, -10)) << c.name;
+    EXPECT_LT(c.diff.max_abs, 1.05 * std::ldexp(1.0, -11)) << c.name;
+  }
+}
+
+struct LayerError {
+  double rmse_rel = 0;        // sqrt(sum (L_gpu - L_ref)^2 / sum L_ref^2) over cloudy pixels x channels
+  double ref_noise_rel = 0;   // sqrt(sum SE^2 / sum L_ref^2): the reference's own share
+  double t_rmse = 0;          // RMSE of T_c over the same pixels (absolute)
+  double mean_signed = 0;     // sum (L_gpu - L_ref) / sum L_ref
+  int cloudy = 0;
+};
+
+// min_elevation_deg: only pixels whose ray rises at least this steeply (grazing rays cross tens
+// of km of layer, where a real-time march's steps are longest).
+LayerError compareLayer(const Image& gpu, const ref::CloudImage& ref, const Scene& scene = {},
+                        double min_elevation_deg = -90) {
+  LayerError e;
+  const ref::CloudCamera cam = ref::cloudCameraFromScene(scene);
+  const ref::CloudSun sun = ref::cloudSunFromScene(scene);
+  const double min_z = std::sin(min_elevation_deg * 3.14159265358979 / 180.0);
+  double num = 0, den = 0, se2 = 0, diff = 0, t2 = 0;
+  for (int j = 0; j < ref.height; ++j) {
+    for (int i = 0; i < ref.width; ++i) {
+      const double T_ref = ref.transmittance[static_cast<size_t>(j) * ref.width + i];
+      if (T_ref > 0.95) continue;  // "where the cloud is visible": at least 5% of the view is cloud
+      if (min_elevation_deg > -90 && ref::cloudPixelDirection(cam, sun, i, j).z < min_z) continue;
+      ++e.cloudy;
+      t2 += (gpu.at(i, j, 3) - T_ref) * (gpu.at(i, j, 3) - T_ref);
+      for (int c = 0; c < 3; ++c) {
+        const size_t k = (static_cast<size_t>(j) * ref.width + i) * 3 + c;
+        const double d = gpu.at(i, j, c) - ref.radiance[k];
+        num += d * d;
+        diff += d;
+        den += ref.radiance[k] * ref.radiance[k];
+        se2 += ref.radiance_se[k] * ref.radiance_se[k];
+      }
+    }
+  }
+  if (e.cloudy == 0 || den <= 0) return e;
+  e.rmse_rel = std::sqrt(num / den);
+  e.ref_noise_rel = std::sqrt(se2 / den);
+  e.t_rmse = std::sqrt(t2 / e.cloudy);
+  double sum_ref = 0;
+  for (double v : ref.radiance) sum_ref += v;
+  e.mean_signed = diff / std::max(sum_ref, 1e-30);
+  return e;
+}
+
+// Renders the scene's cloud layer and compares it with the cached reference image; prints the
+// error over every cloudy pixel and over rays rising at least 5 / 10 / 20 deg.
+LayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::string& name) {
+  renderer.setScene(s);
+  const auto start = std::chrono::steady_clock::now();
+  renderer.renderFrame();
+  const double gpu_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Image gpu = renderer.readCloudLayer();
+  EXPECT_EQ(gpu.width, s.width);
+  EXPECT_EQ(gpu.height, s.height);
+  EXPECT_TRUE(finiteNonNegative(gpu));
+  bool rendered_now = false;
+  const ref::CloudImage ref = cloudReferenceImage(s, singleScatteringReferenceOptions(), name, &rendered_now);
+  const LayerError e = compareLayer(gpu, ref);
+  std::printf("%s: %dx%d, %d cloudy pixels (reference T_c <= 0.95), GPU %d steps x %d light steps (%.1f s):\n"
+              "  relative RMSE of L_c %.2f%% (reference's own noise %.2f%%), mean signed %+.2f%%, RMSE of T_c %.4f;\n"
+              "  reference %.1f s (%s)\n",
+              name.c_str(), s.width, s.height, e.cloudy, s.clouds.quality.steps, s.clouds.quality.light_steps, gpu_s,
+              100 * e.rmse_rel, 100 * e.ref_noise_rel, 100 * e.mean_signed, e.t_rmse, ref.seconds,
+              rendered_now ? "rendered now" : "from the cache");
+  for (double elev : {5.0, 10.0, 20.0}) {
+    const LayerError es = compareLayer(gpu, ref, s, elev);
+    std::printf("  rays rising >= %2.0f deg: %5d cloudy pixels, relative RMSE %.2f%%, mean signed %+.2f%%\n", elev,
+                es.cloudy, 100 * es.rmse_rel, 100 * es.mean_signed);
+  }
+  if (const char* dump = std::getenv("SKY_CLOUD_TEST_DUMP")) {  // diagnostics: both layers as EXR
+    Image r;
+    r.width = ref.width, r.height = ref.height, r.channels = 4;
+    r.pixels.resize(static_cast<size_t>(r.width) * r.height * 4);
+    for (size_t p = 0; p < static_cast<size_t>(r.width) * r.height; ++p) {
+      for (int c = 0; c < 3; ++c) r.pixels[p * 4 + c] = static_cast<float>(ref.radiance[p * 3 + c]);
+      r.pixels[p * 4 + 3] = static_cast<float>(ref.transmittance[p]);
+    }
+    writeImageFile(std::string(dump) + "-" + name + "-ref.exr", r);
+    writeImageFile(std::string(dump) + "-" + name + "-gpu.exr", gpu);
+  }
+  EXPECT_GT(e.cloudy, s.width * s.height / 10) << name << ": the scene must show clouds";
+  EXPECT_LT(e.ref_noise_rel, 0.005) << name << ": the reference must be much finer than the gate";
+  EXPECT_LT(e.t_rmse, 0.01) << name;
+  return e;
+}
+
+// Issue 5's gate on the high-sun scene: relative RMSE <= 2% where the cloud is visible.
+TEST_F(CloudMarchReferenceTest, SingleScatteringMatchesTheReferenceImage) {
+  const LayerError e = singleScatteringError(renderer(), singleScatteringScene(160, 90), "clouds-single-160x90");
+  EXPECT_LE(e.rmse_rel, 0.02);
+}
+
+// The low sun with rays to the horizon, where the march's steps grow to hundreds of metres:
+// reported (docs/clouds.md), bounded at 1.5x the measurement so a broken march still fails.
+TEST_F(CloudMarchReferenceTest, SingleScatteringAtLowSunIsReported) {
+  Scene s = singleScatteringScene(160, 90);
+  const Scene low = singleScatteringCloudScene(160, 90, true);
+  s.sun = low.sun;
+  s.camera = low.camera;
+  const LayerError e = singleScatteringError(renderer(), s, "clouds-single-low-sun-160x90");
+  EXPECT_LE(e.rmse_rel, 0.06);  // measured 4.0% (2.2% on rays rising >= 5 deg)
+}
+
+}  // namespace
+}  // namespace sky::test
