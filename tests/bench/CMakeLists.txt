@@ -6,13 +6,15 @@ if(NOT GNUPLOT_EXECUTABLE)
   set(GNUPLOT_EXECUTABLE gnuplot)
 endif()
 
-add_executable(sky-bench sky_bench.cpp)
+add_executable(sky-bench sky_bench.cpp cloud_bench.cpp bench_io.cpp)
 # engine/src for loadChannelAtmosphere: the reference must see the engine's channel atmosphere,
 # exactly as the accuracy test does, so the two share one cached reference.
 target_include_directories(sky-bench PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(sky-bench PRIVATE sky::engine sky_ref sky_test_reference sky_cli_args sky_warnings)
 target_compile_definitions(sky-bench PRIVATE
   SKY_BENCH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_atmosphere.gp"
+  SKY_BENCH_CLOUD_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_clouds.gp"
+  SKY_BENCH_CLOUD_OUT="${PROJECT_SOURCE_DIR}/docs/bench/clouds.csv"
   SKY_BENCH_GNUPLOT="${GNUPLOT_EXECUTABLE}"
   SKY_BENCH_DEFAULT_OUT="${PROJECT_SOURCE_DIR}/docs/bench/atmosphere.csv")
 
@@ -23,3 +25,10 @@ add_test(NAME bench.quick
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:sky-bench> -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/bench-quick
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.cmake)
 set_tests_properties(bench.quick PROPERTIES LABELS "bench" TIMEOUT 300 FIXTURES_REQUIRED reference_cache)
+
+# The same for the cloud knobs (sky-bench --clouds --quick: 3 rows); the cloud reference image
+# comes from the cache that reference.cache_fill renders.
+add_test(NAME bench.clouds_quick
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:sky-bench> -DCLOUDS=1 -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/bench-clouds-quick
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.cmake)
+set_tests_properties(bench.clouds_quick PROPERTIES LABELS "bench" TIMEOUT 600 FIXTURES_REQUIRED reference_cache)

@@ -1,6 +1,12 @@
-# Runs sky-bench --quick and checks its outputs: exit status 0, the CSV header, at least 3 data
-# rows with finite error statistics, and a non-empty PNG.
-execute_process(COMMAND ${BENCH} --quick --out ${PREFIX}.csv --plot ${PREFIX}.png
+# Runs sky-bench --quick (with -DCLOUDS=1: --clouds --quick) and checks its outputs: exit status
+# 0, the CSV header, at least 3 data rows with finite error statistics, and a non-empty PNG.
+set(extra)
+set(want_header "^id,family,method,multiple_scattering,knob,.*,err_median,err_p95,err_max,err_mean_signed,")
+if(CLOUDS)
+  set(extra --clouds)
+  set(want_header "^id,knob,steps,light_steps,.*,cloud_ms,.*,samples_per_pixel,.*,err_rmse,err_mean_signed,")
+endif()
+execute_process(COMMAND ${BENCH} ${extra} --quick --out ${PREFIX}.csv --plot ${PREFIX}.png
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT rc EQUAL 0)
@@ -9,7 +15,7 @@ endif()
 file(STRINGS ${PREFIX}.csv lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
-if(NOT header MATCHES "^id,family,method,multiple_scattering,knob,.*,err_median,err_p95,err_max,err_mean_signed,")
+if(NOT header MATCHES "${want_header}")
   message(FATAL_ERROR "unexpected CSV header: ${header}")
 endif()
 math(EXPR rows "${n} - 1")

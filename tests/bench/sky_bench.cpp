@@ -33,6 +33,8 @@
 #include <vector>
 
 #include "atmosphere/atmosphere_params.h"
+#include "bench_io.h"
+#include "cloud_bench.h"
 #include "cli_args.h"
 #include "reference_queries.h"
 #include "sky/context.h"
@@ -41,6 +43,7 @@
 
 namespace {
 
+using namespace sky::bench;
 using sky::cli::FlagSpec;
 using sky::cli::UsageError;
 
@@ -50,13 +53,15 @@ const std::vector<FlagSpec> kFlags = {
     {"--out", true, false, "CSV file to write (default docs/bench/atmosphere.csv in the source tree)"},
     {"--plot", true, false, "PNG plot to write: error p95 against frame time (default: --out with .png)"},
     {"--frames", true, false, "timed frames per row; medians are reported [1, 1000] (default 5, --quick 2)"},
-    {"--quick", false, false, "smoke test: 4 rows, 2 frames each"},
+    {"--quick", false, false, "smoke test: 4 rows (--clouds: 3), 2 frames each"},
+    {"--clouds", false, false, "the cloud knobs instead (default --out docs/bench/clouds.csv)"},
 };
 
 const char* kUsage =
-    "usage: sky-bench [--backend egl|osmesa] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]\n"
+    "usage: sky-bench [--backend egl|osmesa] [--clouds] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]\n"
     "Measures, for each atmosphere quality knob, the per-pass wall time at 640x360 and the error\n"
-    "against the all-orders CPU reference; writes CSV and a PNG plot, prints a Markdown table.";
+    "against the all-orders CPU reference; writes CSV and a PNG plot, prints a Markdown table.\n"
+    "--clouds: the same for the cloud knobs (tests/bench/cloud_bench.h).";
 
 // The timing frame: sky-render's default scene (camera 100 m, heading 30, pitch 10, fov 70; sun
 // zenith 60) at 640x360.
@@ -99,13 +104,6 @@ struct Result {
   bool meets_target = false;
   int gl_errors = 0;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The accuracy test's statistics, unchanged: median = rel[n/2], p95 = rel[floor(0.95 (n-1))].
 ErrorStats summarize(std::vector<double> rel, const std::vector<double>& signed_rel) {
@@ -333,30 +331,6 @@ ErrorStats errorRow(sky::Renderer& renderer, const Row& row, const std::vector<s
 // ---------------------------------------------------------------------------------------------
 // Output
 
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string num(double v, int precision = 6) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 std::string csvText(const std::vector<Result>& results, const sky::ContextInfo& info, int frames) {
   std::ostringstream o;
   o << "id,family,method,multiple_scattering,knob,"
@@ -411,12 +385,6 @@ std::string csvText(const std::vector<Result>& results, const sky::ContextInfo& 
       << csvField(info.renderer) << "\n";
   }
   return o.str();
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
 }
 
 void printMarkdown(const std::vector<Result>& results, const sky::ContextInfo& info, int frames) {
@@ -497,38 +465,6 @@ void printHeadlines(const std::vector<Result>& results) {
   }
 }
 
-// gnuplot draws the PNG from the CSV (tests/bench/plot_atmosphere.gp), into a temporary file
-// that is renamed once gnuplot exits 0.
-void writePlot(const std::string& csv, const std::string& png) {
-  const std::string tmp = png + ".tmp" + std::to_string(::getpid()) + ".png";
-  const std::string vars = "csv='" + csv + "'; png='" + tmp + "'";
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("--plot: fork failed");
-  if (pid == 0) {
-    const char* argv[] = {SKY_BENCH_GNUPLOT, "-e", vars.c_str(), SKY_BENCH_PLOT_SCRIPT, nullptr};
-    ::execvp(argv[0], const_cast<char* const*>(argv));
-    std::fprintf(stderr, "sky-bench: cannot run %s (Debian: apt-get install gnuplot-nox)\n", SKY_BENCH_GNUPLOT);
-    ::_exit(127);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("--plot " + png + ": gnuplot failed");
-  }
-  std::filesystem::rename(tmp, png);
-}
-
-void checkWritable(const std::string& flag, const std::string& path, const std::string& ext) {
-  const std::filesystem::path p(path);
-  if (p.extension() != ext) throw UsageError(flag + " " + path + ": must end in " + ext);
-  // gnuplot receives the paths inside single quotes.
-  if (path.find('\'') != std::string::npos) throw UsageError(flag + " " + path + ": must not contain a quote");
-  const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
-  if (!std::filesystem::is_directory(dir)) throw UsageError(flag + " " + path + ": directory does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(flag + " " + path + ": directory is not writable");
-  if (std::filesystem::is_directory(p)) throw UsageError(flag + " " + path + ": is a directory");
-}
-
 int run(int argc, char** argv) {
   const sky::cli::Args args(argc, argv, kFlags);
   if (args.has("--help")) {
@@ -539,7 +475,8 @@ int run(int argc, char** argv) {
   // parseBackend's std::invalid_argument names the flag; runTool turns it into exit status 2.
   if (args.has("--backend")) backend = sky::parseBackend(args.str("--backend"));
   const bool quick = args.has("--quick");
-  const std::string out = args.has("--out") ? args.str("--out") : SKY_BENCH_DEFAULT_OUT;
+  const bool clouds = args.has("--clouds");
+  const std::string out = args.has("--out") ? args.str("--out") : clouds ? SKY_BENCH_CLOUD_OUT : SKY_BENCH_DEFAULT_OUT;
   const std::string plot =
       args.has("--plot") ? args.str("--plot") : std::filesystem::path(out).replace_extension(".png").string();
   checkWritable("--out", out, ".csv");
@@ -549,6 +486,11 @@ int run(int argc, char** argv) {
   auto context = sky::createOffscreenContext(backend);
   const sky::ContextInfo& info = context->info();
   std::fprintf(stderr, "sky-bench: %s, %s (%s)\n", info.backend.c_str(), info.renderer.c_str(), info.version.c_str());
+  if (clouds) {
+    const int problems = runCloudBench(*context, {quick, frames, out, plot});
+    if (problems) std::fprintf(stderr, "sky-bench --clouds: %d failed row(s) or GL error(s)\n", problems);
+    return problems ? 1 : 0;
+  }
   const auto ref = sky::test::referenceRadiance(sky::loadChannelAtmosphere("earth", ""), sky::test::accuracyQueries(), kReferenceName);
 
   sky::Renderer renderer(*context);
@@ -579,7 +521,7 @@ int run(int argc, char** argv) {
   }
   if (results.empty()) throw std::runtime_error("every row failed");
   writeFileAtomically(out, csvText(results, info, frames));
-  writePlot(out, plot);
+  writePlot(out, plot, SKY_BENCH_PLOT_SCRIPT);
   printMarkdown(results, info, frames);
   printHeadlines(results);
   std::printf("\nwrote %s and %s\n", out.c_str(), plot.c_str());

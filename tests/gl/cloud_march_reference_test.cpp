@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud_layer_error.h"
 #include "cloud_reference_cache.h"
 #include "cloud_reference_scenes.h"
 #include "reference/cloud_scene.h"
@@ -110,53 +111,9 @@ TEST_F(CloudMarchReferenceTest, NoiseVolumesMatchTheCpuBakeTexelByTexel) {
   }
 }
 
-struct LayerError {
-  double rmse_rel = 0;        // sqrt(sum (L_gpu - L_ref)^2 / sum L_ref^2) over cloudy pixels x channels
-  double ref_noise_rel = 0;   // sqrt(sum SE^2 / sum L_ref^2): the reference's own share
-  double t_rmse = 0;          // RMSE of T_c over the same pixels (absolute)
-  double mean_signed = 0;     // sum (L_gpu - L_ref) / sum L_ref
-  int cloudy = 0;
-};
-
-// min_elevation_deg: only pixels whose ray rises at least this steeply (grazing rays cross tens
-// of km of layer, where a real-time march's steps are longest).
-LayerError compareLayer(const Image& gpu, const ref::CloudImage& ref, const Scene& scene = {},
-                        double min_elevation_deg = -90) {
-  LayerError e;
-  const ref::CloudCamera cam = ref::cloudCameraFromScene(scene);
-  const ref::CloudSun sun = ref::cloudSunFromScene(scene);
-  const double min_z = std::sin(min_elevation_deg * 3.14159265358979 / 180.0);
-  double num = 0, den = 0, se2 = 0, diff = 0, t2 = 0;
-  for (int j = 0; j < ref.height; ++j) {
-    for (int i = 0; i < ref.width; ++i) {
-      const double T_ref = ref.transmittance[static_cast<size_t>(j) * ref.width + i];
-      if (T_ref > 0.95) continue;  // "where the cloud is visible": at least 5% of the view is cloud
-      if (min_elevation_deg > -90 && ref::cloudPixelDirection(cam, sun, i, j).z < min_z) continue;
-      ++e.cloudy;
-      t2 += (gpu.at(i, j, 3) - T_ref) * (gpu.at(i, j, 3) - T_ref);
-      for (int c = 0; c < 3; ++c) {
-        const size_t k = (static_cast<size_t>(j) * ref.width + i) * 3 + c;
-        const double d = gpu.at(i, j, c) - ref.radiance[k];
-        num += d * d;
-        diff += d;
-        den += ref.radiance[k] * ref.radiance[k];
-        se2 += ref.radiance_se[k] * ref.radiance_se[k];
-      }
-    }
-  }
-  if (e.cloudy == 0 || den <= 0) return e;
-  e.rmse_rel = std::sqrt(num / den);
-  e.ref_noise_rel = std::sqrt(se2 / den);
-  e.t_rmse = std::sqrt(t2 / e.cloudy);
-  double sum_ref = 0;
-  for (double v : ref.radiance) sum_ref += v;
-  e.mean_signed = diff / std::max(sum_ref, 1e-30);
-  return e;
-}
-
 // Renders the scene's cloud layer and compares it with the cached reference image; prints the
 // error over every cloudy pixel and over rays rising at least 5 / 10 / 20 deg.
-LayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::string& name) {
+CloudLayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::string& name) {
   renderer.setScene(s);
   const auto start = std::chrono::steady_clock::now();
   renderer.renderFrame();
@@ -167,7 +124,7 @@ LayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::
   EXPECT_TRUE(finiteNonNegative(gpu));
   bool rendered_now = false;
   const ref::CloudImage ref = cloudReferenceImage(s, singleScatteringReferenceOptions(), name, &rendered_now);
-  const LayerError e = compareLayer(gpu, ref);
+  const CloudLayerError e = cloudLayerError(gpu, ref, s);
   std::printf("%s: %dx%d, %d cloudy pixels (reference T_c <= 0.95), GPU %d steps x %d light steps (%.1f s):\n"
               "  relative RMSE of L_c %.2f%% (reference's own noise %.2f%%), mean signed %+.2f%%, RMSE of T_c %.4f;\n"
               "  reference %.1f s (%s)\n",
@@ -175,7 +132,7 @@ LayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::
               100 * e.rmse_rel, 100 * e.ref_noise_rel, 100 * e.mean_signed, e.t_rmse, ref.seconds,
               rendered_now ? "rendered now" : "from the cache");
   for (double elev : {5.0, 10.0, 20.0}) {
-    const LayerError es = compareLayer(gpu, ref, s, elev);
+    const CloudLayerError es = cloudLayerError(gpu, ref, s, elev);
     std::printf("  rays rising >= %2.0f deg: %5d cloudy pixels, relative RMSE %.2f%%, mean signed %+.2f%%\n", elev,
                 es.cloudy, 100 * es.rmse_rel, 100 * es.mean_signed);
   }
@@ -198,7 +155,7 @@ LayerError singleScatteringError(Renderer& renderer, const Scene& s, const std::
 
 // Issue 5's gate on the high-sun scene: relative RMSE <= 2% where the cloud is visible.
 TEST_F(CloudMarchReferenceTest, SingleScatteringMatchesTheReferenceImage) {
-  const LayerError e = singleScatteringError(renderer(), singleScatteringScene(160, 90), "clouds-single-160x90");
+  const CloudLayerError e = singleScatteringError(renderer(), singleScatteringScene(160, 90), "clouds-single-160x90");
   EXPECT_LE(e.rmse_rel, 0.02);
 }
 
@@ -209,7 +166,7 @@ TEST_F(CloudMarchReferenceTest, SingleScatteringAtLowSunIsReported) {
   const Scene low = singleScatteringCloudScene(160, 90, true);
   s.sun = low.sun;
   s.camera = low.camera;
-  const LayerError e = singleScatteringError(renderer(), s, "clouds-single-low-sun-160x90");
+  const CloudLayerError e = singleScatteringError(renderer(), s, "clouds-single-low-sun-160x90");
   EXPECT_LE(e.rmse_rel, 0.06);  // measured 4.0% (2.2% on rays rising >= 5 deg)
 }
 
