@@ -1,5 +1,7 @@
 #include "cloud_bench.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -146,6 +148,106 @@ void printCloudTable(const std::vector<CloudResult>& results, const ContextInfo&
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The approximations of orders >= 2 and of the sky light (octaves, powder, ambient) against the
+// full multiple-scattering reference (all orders, sun and ambient sky; unbiased path tracing).
+// Reported, not gated. The reference is a Monte Carlo image, so the metrics average it: the
+// signed error of the image mean (with its standard error), and the relative RMSE over 4x4-pixel
+// blocks with the reference's noise variance subtracted.
+
+constexpr int kFullWidth = 80, kFullHeight = 45, kFullSpp = 64;
+
+struct ApproxRow {
+  std::string id;
+  int octaves = 1;
+  double a = 0.5, b = 0.5, c = 0.5;
+  bool ambient = true, powder = false;
+};
+
+struct ApproxError {
+  double mean_rel = 0, mean_rel_se = 0, block_rmse_rel = 0;
+};
+
+Scene fullScene(const ApproxRow& r) {
+  Scene s = test::singleScatteringCloudScene(kFullWidth, kFullHeight);
+  s.clouds.ambient = r.ambient;
+  s.clouds.ms_octaves = r.octaves;
+  s.clouds.ms_attenuation = r.a, s.clouds.ms_contribution = r.b, s.clouds.ms_eccentricity = r.c;
+  s.clouds.powder = r.powder;
+  s.clouds.quality.steps = 128;
+  s.clouds.quality.light_steps = 12;
+  return s;
+}
+
+ApproxError approxError(const Image& gpu, const ref::CloudImage& ref) {
+  ApproxError e;
+  double sum_g = 0, sum_r = 0, var_r = 0;
+  for (size_t k = 0; k < ref.radiance.size(); ++k) {
+    sum_r += ref.radiance[k];
+    var_r += ref.radiance_se[k] * ref.radiance_se[k];
+  }
+  for (int j = 0; j < ref.height; ++j)
+    for (int i = 0; i < ref.width; ++i)
+      for (int c = 0; c < 3; ++c) sum_g += gpu.at(i, j, c);
+  e.mean_rel = (sum_g - sum_r) / sum_r;
+  e.mean_rel_se = std::sqrt(var_r) / sum_r;
+  double num = 0, den = 0, noise = 0;
+  for (int bj = 0; bj + 4 <= ref.height; bj += 4) {
+    for (int bi = 0; bi + 4 <= ref.width; bi += 4) {
+      for (int c = 0; c < 3; ++c) {
+        double g = 0, r = 0, v = 0;
+        for (int j = bj; j < bj + 4; ++j) {
+          for (int i = bi; i < bi + 4; ++i) {
+            const size_t k = (static_cast<size_t>(j) * ref.width + i) * 3 + c;
+            g += gpu.at(i, j, c) / 16, r += ref.radiance[k] / 16;
+            v += ref.radiance_se[k] * ref.radiance_se[k] / 256;
+          }
+        }
+        num += (g - r) * (g - r), den += r * r, noise += v;
+      }
+    }
+  }
+  e.block_rmse_rel = std::sqrt(std::max(num - noise, 0.0) / den);
+  return e;
+}
+
+std::vector<ApproxRow> approxRows() {
+  std::vector<ApproxRow> rows = {{"single, no ambient", 1, 0.5, 0.5, 0.5, false, false},
+                                 {"single + ambient", 1},
+                                 {"3 octaves (0.5, 0.5, 0.5)", 3},
+                                 {"3 octaves + powder", 3, 0.5, 0.5, 0.5, true, true},
+                                 {"5 octaves (0.5, 0.5, 0.5)", 5}};
+  // The same cost (3 octaves), Wrenninge's a (extinction) and b (contribution) refitted.
+  for (double a : {0.25, 0.5}) {
+    for (double b : {0.7, 0.85}) {
+      char id[64];
+      std::snprintf(id, sizeof id, "3 octaves (%.2f, %.2f, 0.5)", a, b);
+      rows.push_back({id, 3, a, b, 0.5});
+    }
+  }
+  return rows;
+}
+
+void approximationTable(Renderer& renderer) {
+  ref::CloudImageOptions o;
+  o.mode = ref::CloudImageMode::Full;
+  o.spp = kFullSpp;
+  const ApproxRow base;
+  const Scene ref_scene = fullScene(base);  // the reference reads the model, not the GPU knobs
+  const ref::CloudImage ref = test::cloudReferenceImage(ref_scene, o, "clouds-full-80x45");
+  std::printf("\nApproximations against the full multiple-scattering reference (%dx%d, %d paths per pixel, %.0f s; "
+              "sun + ambient sky; GPU 128 x 12 steps):\n\n"
+              "| approximation | image mean | block RMSE (4x4, noise removed) |\n|---|---:|---:|\n",
+              kFullWidth, kFullHeight, kFullSpp, ref.seconds);
+  for (const ApproxRow& r : approxRows()) {
+    renderer.setScene(fullScene(r));
+    renderer.renderFrame();
+    const ApproxError e = approxError(renderer.readCloudLayer(), ref);
+    std::printf("| %s | %+.1f%% +- %.1f%% | %.1f%% |\n", r.id.c_str(), 100 * e.mean_rel, 100 * e.mean_rel_se,
+                100 * e.block_rmse_rel);
+  }
+}
+
 }  // namespace
 
 int runCloudBench(Context& context, const CloudBenchOptions& options) {
@@ -174,6 +276,7 @@ int runCloudBench(Context& context, const CloudBenchOptions& options) {
     results.push_back(std::move(res));
   }
   if (results.empty()) throw std::runtime_error("every cloud row failed");
+  if (!options.quick) approximationTable(renderer);
   writeFileAtomically(options.csv, cloudCsv(results, context.info(), options.frames));
   writePlot(options.csv, options.png, SKY_BENCH_CLOUD_PLOT_SCRIPT);
   printCloudTable(results, context.info(), options.frames);
