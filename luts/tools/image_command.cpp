@@ -6,6 +6,7 @@
 // readback flip.
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,14 @@
 #include "reference/cloud_image_file.h"
 
 namespace sky::ref::tools {
+
+namespace {
+std::string fmtNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
 
 int runImageCommand(int argc, char** argv) {
   ArgParser p("image",
@@ -84,15 +93,16 @@ int runImageCommand(int argc, char** argv) {
   writeCloudImageExr(p.text("--out"), img,
               {{"mode", o.mode == CloudImageMode::Full ? "full" : "single"},
                {"spp", o.mode == CloudImageMode::Full ? std::to_string(o.spp) : "-"},
-               {"step_m", std::to_string(o.step_m)},
+               {"step_m", fmtNumber(o.step_m)},
                {"seed", o.mode == CloudImageMode::Full ? std::to_string(o.seed) : "-"},
-               {"sun_step_m", o.mode == CloudImageMode::Single ? std::to_string(o.sun_step_m) : "-"},
+               {"sun_step_m", o.mode == CloudImageMode::Single ? fmtNumber(o.sun_step_m) : "-"},
                {"wavelengths_nm", "R=680 G=550 B=440"},
                {"units", o.mode == CloudImageMode::Full
                              ? "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: standard errors"
                              : "RGB: W m^-2 sr^-1 nm^-1; A: transmittance T_c; se.*: step-halving error estimates"}});
   const std::string samples = o.mode == CloudImageMode::Full ? std::to_string(o.spp) + " paths per pixel"
-                                                             : "step " + std::to_string(o.step_m) + " m";
+                                                             : "steps " + fmtNumber(o.step_m) + " / " +
+                                                                   fmtNumber(o.sun_step_m) + " m";
   std::fprintf(stderr,
                "sky-ref image: %dx%d %s (%s), %.2f s; per pixel: %.1f tentative collisions, %.1f density "
                "evaluations; %.2f scattering events per path; majorant violations: 0\n",
