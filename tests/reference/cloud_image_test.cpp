@@ -167,13 +167,13 @@ TEST_P(CloudImageFullVsSlab, NormalRadianceMatchesTheSlabPathTracer) {
 
 INSTANTIATE_TEST_SUITE_P(CloudAlbedo, CloudImageFullVsSlab, ::testing::Values(SlabCase{1.0}, SlabCase{0.9}));
 
-// Energy conservation through the tracer's own bookkeeping: a conservative slab lit only by
-// an isotropic sky of radiance L from above (no sun), seen from below at the zenith. The
-// radiance at the base, scattered plus unscattered, cannot exceed L, and for an optically thin
-// slab the single-scattered part is L (1 - e^-tau) to first order (all light comes in
-// isotropically, the phase function integrates to 1): so L_c + T_c L must be L within 3 SE
-// when albedo = 1 and the layer is thin (tau = 0.05), as light lost sideways returns from the
-// infinite slab's other columns.
+// The ambient path: a conservative thin slab (tau = 0.05) lit only by an isotropic sky of
+// radiance L = 1 from the upper hemisphere (no sun, nothing from below), seen from below at the
+// zenith. Energy bounds the answer: L_c + T_c L <= L (a conservative slab cannot brighten an
+// isotropic sky, and the lower hemisphere is dark); and at least the forward-scattered share of
+// the first order arrives: with the two-lobe HG (0.8 / -0.3, w = 0.7) far more than 30% of the
+// scattered light goes into the lower hemisphere, so L_c + T_c L >= e^-tau + 0.3 (1 - e^-tau).
+// A path that never collected the ambient (L_c = 0) or collected it twice (> 1) fails.
 TEST(CloudImage, FullModeAmbientConservesAnIsotropicSky) {
   const double tau = 0.05;
   const CloudField thin = [&] {
