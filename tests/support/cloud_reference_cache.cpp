@@ -7,16 +7,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "cache_hash.h"
 #include "reference/cloud_scene.h"
 
 namespace sky::test {
 namespace {
-
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 // Every input of the reference image: atmosphere, sun, camera, size and the cloud model (the
 // GPU-only quality knobs are left out: they do not change the reference).

@@ -11,19 +11,10 @@
 
 #include "reference/atmosphere_file.h"
 #include "reference/scattering_orders.h"
+#include "cache_hash.h"
 #include "reference_queries.h"
 
 namespace sky::test {
-namespace {
-
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
-}  // namespace
-
 namespace {
 
 std::filesystem::path cacheFile(const ref::Atmosphere& atm, const std::vector<ReferenceQuery>& queries,
