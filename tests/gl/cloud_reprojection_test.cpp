@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cloud_test_scene.h"
+#include "clouds/cloud_reprojection_plan.h"
 #include "gl_test_env.h"
 #include "sky/renderer.h"
 
@@ -223,10 +224,11 @@ TEST_F(CloudReprojectionTest, StaticCameraWithJitterConvergesBeyondOneFullResolu
         EXPECT_LT(maxDifference(layer, full), 1e-5) << "N frames: the full-resolution march itself";
       }
     }
-    // Falls over the frames the issue names (64 is printed: 1/4 and 1/1 reach the cap of 8
-    // samples per pixel by then and level off at the remaining bias).
+    // Falls over the frames the issue names (1, 4, 16, 32; 64 is printed) while the pixels'
+    // means still grow: past 8 N frames each pixel holds the cap of 8 samples (an exponential
+    // average from there) and the error levels off at the remaining bias.
     for (size_t i = 1; i < 4; ++i) {
-      if (n == 1 && i == 1) continue;  // 1/1: frame 1 is the midpoint march, frame 4 its first means
+      if (frames[i] > kCloudHistoryMaxSamples * n) continue;
       EXPECT_LT(errors[i].radiance, errors[i - 1].radiance) << "1/" << n << " after " << frames[i] << " frames";
     }
     if (n == 16) {
