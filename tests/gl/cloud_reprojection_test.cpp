@@ -359,7 +359,7 @@ TEST_F(CloudReprojectionTest, OneInSixteenIsAtLeastEightTimesCheaperAt320x180) {
               "(%.1fx cheaper)\n", f.march, still.march, still.resolve, ratio_still, f_turning.march, turning.march,
               turning.resolve, ratio_turning);
   // The target is the steady frame. The turning ratio is printed, not gated: measured
-  // 7.5-10.2x, as llvmpipe spreads the 80x45 march target over only two 64x64 tiles, so its
+  // 7.5-18.3x, as llvmpipe spreads the 80x45 march target over only two 64x64 tiles, so its
   // wall time follows the costlier tile's clouds as the view turns.
   EXPECT_GE(ratio_still, 8.0);
 }
