@@ -58,7 +58,7 @@ const char* kCloudPhases[] = {"two_lobe_hg", "droplet"};
 
 // The cloud controls; they edit the scene's CloudsDesc in place.
 void cloudControls(Ui& ui, sky::CloudsDesc& c) {
-  if (!ImGui::CollapsingHeader("clouds", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader("clouds")) return;
   ImGui::Checkbox("enabled", &c.enabled);
   if (!c.enabled) return;
   auto slider = [](const char* label, double& v, float lo, float hi, const char* fmt, bool log = false) {
@@ -180,6 +180,7 @@ int run(int argc, char** argv) {
     sky::Renderer renderer(*context, sky::RendererOptions{"", true});
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 450 core");
 
