@@ -19,7 +19,10 @@
 // Per fine step of length d with sigma_t, sigma_s = albedo sigma_t and source S (radiance per
 // unit sigma_s), the energy-conserving integral (Hillaire 2016)
 //   L += T S sigma_s (1 - exp(-sigma_t d)) / sigma_t,   T *= exp(-sigma_t d),
-// with (1 - e^-x) / sigma_t = d (1 - x/2 + x^2/6) for x = sigma_t d < 1e-3 (no 0/0).
+// with (1 - e^-x) / sigma_t = d (1 - x/2 + x^2/6) for x = sigma_t d < 1e-3 (no 0/0). S is
+// evaluated at the density sample (moving it to the step's u-quantile of in-scattering,
+// -ln(1 - u (1 - e^-x)) / sigma_t, measured 11.6% against 11.9% at 64 x 6 but made the reprojected
+// history lose to the upsampled fresh samples after a 5 deg turn: CloudReprojectionTest).
 //
 // Sun light: a light march of quality.light_steps, or (CLOUD_SHADOW_MAP 1) the optical depth
 // from cloud_shadow_map inside its square, the light march outside it.
@@ -64,9 +67,26 @@ float cloudStepIntegral(float sigma_t, float d) {
   return x < 1e-3 ? d * (1.0 - 0.5 * x + x * x / 6.0) : (1.0 - exp(-x)) / sigma_t;
 }
 
+// Light march steps grow geometrically beyond this length (m): t_j = b ((1 + L / b)^(j / n) - 1),
+// dt = (ln(1 + L / b) / n) (t + b) (the view march's form). Measured on the high-sun 160x90 scene
+// at 64 x 6 steps (relative RMSE of L_c, jittered light samples): b = 100 m 16.7%, 300 m 13.1%,
+// 600 m 12.4%, 1000 m 13.5%, 2000 m 18.1%; quadratic t_j = L (j / n)^2 14.1% (midpoints: 22.2%;
+// these with the source at the step's in-scattering quantile, see above). Short first steps
+// lose: they leave the far steps hundreds of metres long, and the sun rays' error is the shadow of
+// the clouds further along (it is also the detail noise's tile, detail_scale_m = 600 by default).
+const float CLOUD_LIGHT_STEP_SCALE = 600.0;
+
+// Where inside its light step each light sample lies, in [0, 1): set per view step by marchClouds.
+float cloud_light_fraction = 0.5;
+
 // Optical depth towards the sun from the point at altitude h (radial unit n) through the rest of
-// the shell, by quality.light_steps steps that grow quadratically (t_j = L (j / n)^2: short
-// near the sample where the shadowing is strongest), midpoint rule.
+// the shell, by quality.light_steps geometrically growing steps (CLOUD_LIGHT_STEP_SCALE), one
+// density sample each: the first (the shortest, next to the sample, where the density is smooth
+// on its scale) at its midpoint, the others at the fraction cloud_light_fraction of their step:
+// tau_hat = sum sigma_t(t_j') dt_j is then a stratified estimate of the far optical depth, which
+// marchClouds decorrelates from one view step to the next (a fixed midpoint gives every view
+// sample of a pixel the same error on the far steps). Measured at 64 x 6: the first step
+// jittered too 12.4%, at its midpoint 11.6%; at 32 x 6 27.0% against 18.6% (the same variant).
 float cloudLightOpticalDepth(vec3 p, vec3 n, float h, vec3 s, float mu_s) {
   const int steps = clouds.steps.y;
   if (steps <= 0) return 0.0;
@@ -78,12 +98,13 @@ float cloudLightOpticalDepth(vec3 p, vec3 n, float h, vec3 s, float mu_s) {
   if (cloudSphereRoots(r, mu_s, h - clouds.layer.x, R + clouds.layer.x, b0, b1) && b0 > 0.0) {
     length_m = min(length_m, b0);
   }
+  const float b = CLOUD_LIGHT_STEP_SCALE;
+  const float growth = log(1.0 + length_m / b) / float(steps);  // t_n = L exactly
   float tau = 0.0, t_prev = 0.0;
   for (int j = 1; j <= 64; ++j) {
     if (j > steps) break;
-    const float u = float(j) / float(steps);
-    const float t = length_m * u * u;
-    const float tm = 0.5 * (t_prev + t);
+    const float t = j == steps ? length_m : b * (exp(growth * float(j)) - 1.0);
+    const float tm = mix(t_prev, t, j == 1 ? 0.5 : cloud_light_fraction);
     // Altitude along the sun ray from the sample, by the same stable form.
     const float hj = cloudAltitudeAt(R, h, mu_s, tm);
     tau += clouds.layer.z * cloudDensity(p + tm * s, hj, true) * (t - t_prev);
@@ -208,6 +229,10 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
       empty_run = 0;
       const float sigma_t = clouds.layer.z * rho;
       const float sigma_s = clouds.layer.w * sigma_t;
+      // Light samples of view step i at fract(u + i phi) of their steps (phi = (sqrt 5 - 1) / 2): the
+      // golden-ratio sequence over a pixel's view samples, so their sun optical depths err
+      // independently and average out along the ray instead of repeating the midpoint's error.
+      cloud_light_fraction = fract(cloud_step_fraction + 0.6180339887 * float(i));
       const vec3 S = cloudSource(p, h, d, s);
       L += T * S * sigma_s * cloudStepIntegral(sigma_t, dt);
       const float T_next = T * exp(-sigma_t * dt);

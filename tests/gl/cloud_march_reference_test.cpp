@@ -25,9 +25,10 @@ namespace sky::test {
 namespace {
 
 // The checked configuration (cloud_reference_scenes.h), with the GPU quality the gate needs:
-// measured on the high-sun scene (EGL, llvmpipe), relative RMSE 5.6% at 192 x 16 steps, 1.85%
-// at 512 x 48 (mean signed +1.2%: the light march's coarse far steps err on tau at random, and
-// e^-tau is convex, so T_sun comes out high on average).
+// measured on the high-sun scene (EGL, llvmpipe), relative RMSE 11.9% at the default 64 x 6 steps,
+// 2.4% at 192 x 16, 1.72% at 512 x 48 (mean signed +8.6%, +1.7%, +1.2%: the light march's far
+// steps err on tau at random, and e^-tau is convex, so T_sun comes out high on average;
+// docs/clouds_gpu.md, light march).
 Scene singleScatteringScene(int width, int height) {
   Scene s = singleScatteringCloudScene(width, height);
   s.clouds.quality.steps = 512;
@@ -167,7 +168,7 @@ TEST_F(CloudMarchReferenceTest, SingleScatteringAtLowSunIsReported) {
   s.sun = low.sun;
   s.camera = low.camera;
   const CloudLayerError e = singleScatteringError(renderer(), s, "clouds-single-low-sun-160x90");
-  EXPECT_LE(e.rmse_rel, 0.06);  // measured 4.0% (2.2% on rays rising >= 5 deg)
+  EXPECT_LE(e.rmse_rel, 0.06);  // measured 4.2% (2.4% on rays rising >= 5 deg)
 }
 
 }  // namespace
