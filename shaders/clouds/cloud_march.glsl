@@ -99,11 +99,13 @@ float cloudLightOpticalDepth(vec3 p, vec3 n, float h, vec3 s, float mu_s) {
     length_m = min(length_m, b0);
   }
   const float b = CLOUD_LIGHT_STEP_SCALE;
-  const float growth = log(1.0 + length_m / b) / float(steps);  // t_n = L exactly
-  float tau = 0.0, t_prev = 0.0;
+  // t_j + b = b q^j with q = (1 + L / b)^(1 / n): one exp per light march, a product per step.
+  const float q = exp(log(1.0 + length_m / b) / float(steps));
+  float tau = 0.0, t_prev = 0.0, scale = b;
   for (int j = 1; j <= 64; ++j) {
     if (j > steps) break;
-    const float t = j == steps ? length_m : b * (exp(growth * float(j)) - 1.0);
+    scale *= q;
+    const float t = j == steps ? length_m : scale - b;  // t_n = L exactly
     const float tm = mix(t_prev, t, j == 1 ? 0.5 : cloud_light_fraction);
     // Altitude along the sun ray from the sample, by the same stable form.
     const float hj = cloudAltitudeAt(R, h, mu_s, tm);
