@@ -5,6 +5,12 @@
 // geometry. x, y: the screen (texel centres), z: distance t = D_max w^2 with w texel-centred, so
 // slices crowd near the camera. Each invocation marches one column front to back.
 // Image 0: rgb in-scattered radiance (W m^-2 sr^-1 nm^-1); image 1: rgb transmittance.
+// AP_CLOUD_SHADOWS 1 (clouds.quality.shadow_atmosphere): each sample's single-scattering sun
+// term times the clouds' transmittance towards the sun, e^-tau with tau from the cloud shadow map
+// (cloud_march.glsl's cloudShadowOpticalDepth; 1 outside the map's square): crepuscular rays.
+#ifndef AP_CLOUD_SHADOWS
+#define AP_CLOUD_SHADOWS 0
+#endif
 #include "../common/constants.glsl"
 #include "../common/bindings.glsl"
 #include "../common/ray_sphere.glsl"
@@ -17,13 +23,28 @@
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 #include "multiple_scattering_lookup.glsl"
+#if AP_CLOUD_SHADOWS
+#undef CLOUD_SHADOW_MAP
+#define CLOUD_SHADOW_MAP 1
+#include "../clouds/cloud_params.glsl"
+#include "../clouds/cloud_density.glsl"
+#include "../clouds/cloud_phase.glsl"
+#include "../clouds/cloud_shell.glsl"
+#include "../clouds/cloud_march.glsl"
+float scatteringCloudShadow(vec3 p, vec3 s) {
+  float tau;
+  return cloudShadowOpticalDepth(p, s, tau) ? exp(-tau) : 1.0;
+}
+#define SCATTERING_CLOUD_SHADOWS 1
+#endif
 #include "scattering_march.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba32f) uniform writeonly image3D inscatter_lut;
 layout(binding = 1, rgba32f) uniform writeonly image3D transmittance_lut_ap;
-layout(location = 0) uniform float max_distance;
-layout(location = 1) uniform int steps_per_slice;
+// Locations 2-3: 0, 10 and 11 are cloud_march.glsl's (included for the cloud shadows).
+layout(location = 2) uniform float max_distance;
+layout(location = 3) uniform int steps_per_slice;
 
 void main() {
   const ivec3 size = imageSize(inscatter_lut);

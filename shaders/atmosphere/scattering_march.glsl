@@ -6,6 +6,15 @@
 // energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t.
 // Needs constants, ray_sphere, atmosphere_params, medium, phase, lut_mapping,
 // transmittance_lookup, multiple_scattering_lookup.
+//
+// SCATTERING_CLOUD_SHADOWS 1 (clouds.quality.shadow_atmosphere, aerial_perspective_lut.comp):
+// the single-scattering sun term of each sample is multiplied by the clouds' transmittance
+// towards the sun, scatteringCloudShadow(p, s) with p in the world frame (origin on the ground
+// below the camera), which the includer defines: crepuscular rays. The multiple-scattering source
+// is left unshadowed (it comes from the whole sky, which the shadow map does not describe).
+#ifndef SCATTERING_CLOUD_SHADOWS
+#define SCATTERING_CLOUD_SHADOWS 0
+#endif
 
 struct MarchResult {
   vec3 radiance;       // W m^-2 sr^-1 nm^-1
@@ -38,6 +47,9 @@ vec3 scatteringSourceAt(vec3 o, float r0, float h0, float mu, vec3 d, vec3 s, fl
       single += rho * c.sigma_s.rgb * componentPhase(c, nu);
     }
   }
+#if SCATTERING_CLOUD_SHADOWS
+  single *= scatteringCloudShadow(vec3(0.0, 0.0, h0) + t * d, s);
+#endif
   return atmosphere.solar_irradiance.rgb *
          (single * lookupSunTransmittance(r, mu_s) + multipleScatteringSource(o + t * d, r, h, mu_s, d, s));
 }

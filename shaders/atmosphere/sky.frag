@@ -12,6 +12,8 @@
 // With clouds (SKY_CLOUDS 1) the cloud target (L_c, T_c, cloud distance t_c from cloud_march)
 // is composited as L = L_behind T_c + AP(L_c) with AP(L_c) = T_atm(0, t_c) L_c + (1 - T_c) L_in(0, t_c)
 // (docs/clouds.md section 6): the atmosphere in front of the clouds is not hidden by them.
+// The clouds also shadow the ground: its direct sun term is multiplied by the clouds'
+// transmittance towards the sun at the ground point (cloud_ground_shadow.glsl).
 #ifndef SKY_PER_PIXEL_MARCH
 #define SKY_PER_PIXEL_MARCH 0
 #endif
@@ -37,7 +39,7 @@
 #include "sky_view_lookup.glsl"
 #if SKY_OPAQUE || (SKY_CLOUDS && !SKY_PER_PIXEL_MARCH)
 #include "aerial_perspective_lookup.glsl"
-layout(location = 2) uniform float aerial_max_distance;
+layout(location = 5) uniform float aerial_max_distance;
 #endif
 #if SKY_OPAQUE
 layout(binding = UNIT_SCENE_COLOR) uniform sampler2D scene_color;
@@ -47,11 +49,18 @@ layout(binding = UNIT_DEPTH) uniform sampler2D scene_depth;
 #if SKY_CLOUDS
 layout(binding = UNIT_CLOUD_LAYER) uniform sampler2D cloud_layer;
 layout(binding = UNIT_CLOUD_DISTANCE) uniform sampler2D cloud_distance;
+#include "../clouds/cloud_params.glsl"
+#include "../clouds/cloud_density.glsl"
+#include "../clouds/cloud_phase.glsl"
+#include "../clouds/cloud_shell.glsl"
+#include "../clouds/cloud_march.glsl"
+#include "../clouds/cloud_ground_shadow.glsl"
 #endif
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
-layout(location = 0) uniform int march_steps;
-layout(location = 1) uniform int draw_sun_disc;
+// Locations 3-5: 0, 10 and 11 are cloud_march.glsl's (included for the cloud shadows).
+layout(location = 3) uniform int march_steps;
+layout(location = 4) uniform int draw_sun_disc;
 layout(location = 0) out vec4 out_radiance;
 layout(location = 0) flat in vec3 sun_log_t_lower;  // sky.vert
 layout(location = 1) flat in vec3 sun_log_t_upper;
@@ -77,6 +86,17 @@ vec3 sunDisc(vec3 d, vec3 s) {
   // int_disc mu^k dOmega = pi alpha^2 * 2 / (k + 2) (small disc).
   return atmosphere.solar_irradiance.rgb * (k + 2.0) / (2.0 * PI * alpha * alpha) * pow(vec3(mu_limb), k);
 }
+
+#if SKY_CLOUDS
+// The clouds' transmittance towards the sun at the ground point the pixel's ray ends on, at
+// distance t_ground from the camera (0 where the planet hides the sun, mu_g <= 0: no direct term
+// to shadow, no light march).
+float groundCloudTransmittance(vec3 d, float t_ground, vec3 s, float mu_g) {
+  if (mu_g <= 0.0) return 1.0;
+  const vec3 p = vec3(0.0, 0.0, view.camera_altitude) + t_ground * d;  // world frame, on the ground
+  return cloudSunTransmittance(p, 0.0, s);
+}
+#endif
 
 // The camera's transmittance to the top towards a sun-disc pixel whose view cosine is mu.
 vec3 sunViewTransmittance(float mu) {
@@ -165,6 +185,23 @@ void main() {
     radiance = lookupSkyView(d);
 #if SKY_CLOUDS
     sky_view_radiance = radiance;
+    // The LUT's ground is lit by the whole sun: take the clouds' shadow off it per pixel. Clamped
+    // at 0: the LUT is interpolated in direction, the loss is exact at the pixel (at the horizon
+    // the two can differ by more than the remaining sky and ground).
+    // The loss is T_view rho / pi E_sun T_sun(mu_g) mu_g (1 - T_cloud): the direct sun term of
+    // L_ground = rho / pi (E_sun T_sun max(mu_g, 0) + E_sky) seen through the view ray. E_sky is
+    // left unshadowed (docs/clouds.md section 6: the clouds' dimming of the sky dome is not modelled).
+    // Not behind an opaque cloud (T_c = 0 hides the ground: the composite multiplies it by T_c).
+    const float D_ground = hits_ground && cloud.a > 0.0 ? distanceToGround(r0, mu, h0, R) : -1.0;
+    if (D_ground >= 0.0) {
+      const float mu_g = dot(normalize(o + D_ground * d), s);
+      const float T_cloud = groundCloudTransmittance(d, t_entry + D_ground, s, mu_g);
+      if (T_cloud < 1.0) {
+        const vec3 direct = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * mu_g;
+        radiance = max(radiance - lookupTransmittanceAlong(r0, mu, D_ground, true) * atmosphere.ground_albedo.rgb /
+                                      PI * direct * (1.0 - T_cloud), vec3(0.0));
+      }
+    }
 #endif
     if (!hits_ground && draw_sun_disc != 0) radiance += sunViewTransmittance(d.z) * sunDisc(d, s);
 #endif
@@ -176,7 +213,14 @@ void main() {
   } else if (hits_ground) {
     const vec3 n = normalize(o + D * d);
     const float mu_g = dot(n, s);
-    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) +
+#if SKY_CLOUDS
+    // The clouds' shadow (none to compute behind an opaque cloud: the composite multiplies the
+    // ground by T_c = 0).
+    const float T_cloud = cloud.a > 0.0 ? groundCloudTransmittance(d, t_entry + D, s, mu_g) : 1.0;
+#else
+    const float T_cloud = 1.0;
+#endif
+    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) * T_cloud +
                    skyIrradiance(0.0, mu_g);
     radiance += transmittance * atmosphere.ground_albedo.rgb / PI * E;
   } else if (draw_sun_disc != 0) {

@@ -8,9 +8,11 @@
 #include "../atmosphere/atmosphere_params.glsl"
 #include "terrain_height.glsl"
 
-layout(location = 0) uniform int cells;
-layout(location = 1) uniform float extent;
-layout(location = 2) uniform float height_scale;
+// Locations 4-6 (3: terrain.frag's albedo; 0, 10, 11: cloud_march.glsl's, included by
+// terrain.frag for the cloud shadows).
+layout(location = 4) uniform int cells;
+layout(location = 5) uniform float extent;
+layout(location = 6) uniform float height_scale;
 layout(location = 0) out vec3 world_position;
 layout(location = 1) out vec3 world_normal;
 

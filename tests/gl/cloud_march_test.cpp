@@ -13,6 +13,7 @@
 
 #include "cloud_test_scene.h"
 #include "gl_test_env.h"
+#include "reference/cloud_scene.h"
 #include "sky/renderer.h"
 
 namespace sky::test {
@@ -175,8 +176,10 @@ TEST_F(CloudMarchTest, CloudTopsStayLitAfterGroundSunset) {
 }
 
 // The composite L = L_sky T_c + AP(L_c): pixels the clouds leave clear (T_c = 1) are the sky
-// exactly; opaque nearby clouds show their own radiance, dimmed and brightened by at most the
-// atmosphere in front of them.
+// exactly where the ray does not end on the ground; on the ground they are at most the clear
+// scene's (the clouds' shadow only removes sun light: cloud_shadow_test.cpp checks by how much);
+// opaque nearby clouds show their own radiance, dimmed and brightened by at most the atmosphere
+// in front of them.
 TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
   Scene s = smallCloudScene(32, 18);
   const Image layer = render(s);
@@ -186,13 +189,21 @@ TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
   renderer().setScene(s);
   renderer().renderFrame();
   const Image without = renderer().readRadiance();
-  int clear = 0, opaque = 0;
+  // Rays below the horizon's cosine (earth preset, R_g = 6360 km), with a margin of 1e-3 (a
+  // pixel here spans 0.08 in cosine), end on the ground.
+  const double r0 = 6360e3 + s.camera.altitude_m, mu_horizon = -std::sqrt(1 - (6360e3 / r0) * (6360e3 / r0));
+  int clear = 0, opaque = 0, ground = 0;
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const float T = layer.at(x, y, 3);
+      const bool on_ground =
+          ref::cloudPixelDirection(ref::cloudCameraFromScene(s), ref::cloudSunFromScene(s), x, y).z < mu_horizon + 1e-3;
       for (int c = 0; c < 3; ++c) {
         const float L_c = layer.at(x, y, c), L = with.at(x, y, c), L_sky = without.at(x, y, c);
-        if (T == 1.0f) {
+        if (T == 1.0f && on_ground) {
+          EXPECT_LE(L, L_sky) << x << "," << y;
+          EXPECT_GE(L, 0.0f) << x << "," << y;
+        } else if (T == 1.0f) {
           EXPECT_EQ(L, L_sky) << x << "," << y;
         } else if (T == 0.0f && dist.at(x, y, 0) < 5000.0f) {
           // Within 5 km the atmosphere passes > 90% of L_c at 680 nm and adds less than the sky.
@@ -200,12 +211,14 @@ TEST_F(CloudMarchTest, CompositeKeepsClearPixelsAndShowsOpaqueClouds) {
           EXPECT_LE(L, L_c + L_sky) << x << "," << y << " channel " << c;
         }
       }
-      clear += T == 1.0f;
+      clear += T == 1.0f && !on_ground;
+      ground += T == 1.0f && on_ground;
       opaque += T == 0.0f && dist.at(x, y, 0) < 5000.0f;
     }
   }
-  std::printf("composite: %d clear and %d nearby opaque pixels checked\n", clear, opaque);
+  std::printf("composite: %d clear sky, %d clear ground and %d nearby opaque pixels checked\n", clear, ground, opaque);
   EXPECT_GT(clear, 0);
+  EXPECT_GT(ground, 0);
   EXPECT_GT(opaque, 0);
 }
 

@@ -107,6 +107,9 @@ struct CloudQuality {
   int light_steps = 6;            // sun light-march steps [0, 64]
   bool shadow_map = false;        // sun light from a cloud shadow map instead of the light march
   int shadow_map_size = 256;      // [16, 4096]
+  // Cloud shadows in the atmosphere's single scattering (crepuscular rays) in the aerial-
+  // perspective froxels, from the cloud shadow map (planned for it); the CPU reference ignores it.
+  bool shadow_atmosphere = false;
   double resolution_scale = 1.0;  // cloud target size / image size, (0, 1]
   bool reprojection = false;      // march 1 of reprojection_pixels per frame
   int reprojection_pixels = 16;   // 1, 4 or 16

@@ -26,8 +26,8 @@ void runAerialPerspectiveLut(gl::ShaderCache& shaders, const AtmosphereQuality& 
   }
   const GLuint program = shaders.program({"", "", "atmosphere/aerial_perspective_lut.comp", defines});
   glUseProgram(program);
-  glProgramUniform1f(program, 0, static_cast<float>(q.aerial_perspective_distance_m));
-  glProgramUniform1i(program, 1, q.aerial_perspective_steps);
+  glProgramUniform1f(program, 2, static_cast<float>(q.aerial_perspective_distance_m));  // locations 2-3
+  glProgramUniform1i(program, 3, q.aerial_perspective_steps);
   glBindImageTexture(0, lut.inscatter.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(1, lut.transmittance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glDispatchCompute(static_cast<GLuint>((n + 7) / 8), static_cast<GLuint>((n + 7) / 8), 1);

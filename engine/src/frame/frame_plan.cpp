@@ -41,8 +41,10 @@ void planBruteForce(const Scene& scene, FramePlan& plan) {
        n * (m + 1) + m, n * (m + 1) + m});
 }
 
-// Clouds (docs/clouds.md): noise volumes and weather map once per seed, then the march.
-void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FramePlan& plan) {
+// Clouds (docs/clouds.md): noise volumes and weather map once per seed and the shadow map,
+// before the terrain (which the clouds shadow), then the march (after the terrain, whose depth
+// ends its rays).
+void planCloudVolumes(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
   const CloudsDesc& c = scene.clouds;
   if (!c.enabled) return;
   const std::string seed = std::to_string(c.seed);
@@ -56,15 +58,21 @@ void planClouds(const Scene& scene, const FrameCache& cache, bool opaque, FrameP
     plan.passes.push_back({"cloud_weather", "compute", {"clouds/cloud_weather.comp"}, {},
                            "clouds.seed " + seed + ": 512^2 weather map not built for it", 0, (4 + 2 + 3) * 8});
   }
-  if (c.quality.shadow_map) {
+  if (c.quality.shadow_map || c.quality.shadow_atmosphere) {
     // (K - 1) slice intervals x 2 midpoint samples per texel.
     const long long n = c.quality.shadow_map_size, per_texel = 2LL * (kCloudShadowSlices - 1);
+    const std::string why = c.quality.shadow_map ? "clouds.quality.shadow_map" : "clouds.quality.shadow_atmosphere";
     plan.passes.push_back({"cloud_shadow_map", "compute", {"clouds/cloud_shadow_map.comp"}, {},
-                           "clouds.quality.shadow_map: " + std::to_string(n) + "^2 x " +
+                           why + ": " + std::to_string(n) + "^2 x " +
                                std::to_string(kCloudShadowSlices) + " optical-depth slices from the sun, " +
                                std::to_string(per_texel) + " density samples per texel (every frame)",
                            0, per_texel});
   }
+}
+
+void planClouds(const Scene& scene, bool opaque, FramePlan& plan) {
+  const CloudsDesc& c = scene.clouds;
+  if (!c.enabled) return;
   // View samples (fine steps and coarse probes, plus the step-backs); each fine step in cloud
   // marches light_steps more samples towards the sun. Loop iterations per invocation: the view
   // loop, and in each of its iterations the light loop (light_steps + 1 with its exit) and the
@@ -123,20 +131,33 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
     throw std::invalid_argument("terrain.enabled and host opaque geometry exclude each other: clear one");
   }
   const bool opaque = scene.terrain.enabled || cache.host_geometry;
+  const bool clouds = scene.clouds.enabled;
+  const std::string shadow_map = clouds && scene.clouds.quality.shadow_map ? "1" : "0";
+  // The clouds shadow the ground (sky pass) and the terrain: their sun term times the clouds'
+  // transmittance towards the sun, by a light march of clouds.quality.light_steps (+1 for its
+  // exit) or the shadow map, per ground or terrain pixel.
+  const long long shadow_samples = clouds ? scene.clouds.quality.light_steps : 0;
+  planCloudVolumes(scene, cache, plan);
   if (opaque) {
     const long long cells = scene.terrain.cells;
     if (scene.terrain.enabled) {
-      plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"}, {},
-                             "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth", 0, 0});
+      plan.passes.push_back({"terrain", "fragment", {"scene/terrain.vert", "scene/terrain.frag"},
+                             {{"TERRAIN_CLOUDS", clouds ? "1" : "0"}, {"CLOUD_SHADOW_MAP", shadow_map}},
+                             "terrain.enabled: " + std::to_string(cells) + "^2 quads into scene_color + depth" +
+                                 (clouds ? "; sun term shadowed by the clouds" : ""),
+                             shadow_samples, clouds ? shadow_samples + 1 : 0});
     }
   }
   // The froxels serve opaque geometry and the clouds (aerial perspective at the cloud distance).
   if (use_sky_view && (opaque || scene.clouds.enabled)) {
     const long long n = q.aerial_perspective_size;
+    // clouds.quality.shadow_atmosphere: the clouds shadow the froxels' single scattering.
+    const bool crepuscular = scene.clouds.enabled && scene.clouds.quality.shadow_atmosphere;
     plan.passes.push_back({"aerial_perspective_lut", "compute", {"atmosphere/aerial_perspective_lut.comp"},
-                           {ms_define},
+                           {ms_define, {"AP_CLOUD_SHADOWS", crepuscular ? "1" : "0"}},
                            std::string(opaque ? "opaque geometry" : "clouds") +
-                               " in view: froxel in-scattering and transmittance",
+                               " in view: froxel in-scattering and transmittance" +
+                               (crepuscular ? "; sun term shadowed by the cloud shadow map (crepuscular rays)" : ""),
                            n * q.aerial_perspective_steps, n * q.aerial_perspective_steps});
   }
   if (use_sky_view && !cache.sky_view_valid) {
@@ -150,18 +171,24 @@ void planLutSky(const Scene& scene, const FrameCache& cache, FramePlan& plan) {
                                      : "; the march ends on opaque geometry";
   else if (!camera_inside) reason = "camera above the atmosphere: per-pixel march (a sky-view LUT cannot serve it)";
   else reason = "sky.method per_pixel: per-pixel march fed by the transmittance and multiple-scattering LUTs";
-  const long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
-  planClouds(scene, cache, opaque, plan);
-  if (scene.clouds.enabled) {
+  long long per_pixel = use_sky_view ? 0 : q.per_pixel_steps;
+  long long per_pixel_loops = per_pixel;
+  planClouds(scene, opaque, plan);
+  if (clouds) {
     reason += use_sky_view ? "; clouds composited with froxel aerial perspective at their distance"
                            : "; clouds composited with transmittance-LUT aerial perspective at their distance";
+    reason += "; ground pixels: cloud shadow on the sun term (" +
+              (shadow_map == "1" ? std::string("shadow map, light march outside it")
+                                 : std::to_string(scene.clouds.quality.light_steps) + "-step light march") + ")";
+    per_pixel += shadow_samples;
+    per_pixel_loops += shadow_samples + 1;
   }
   plan.passes.push_back(
       {"sky", "fragment", {"atmosphere/sky.vert", "atmosphere/sky.frag"},
        {{"SKY_EQUIRECT", scene.camera.projection == Projection::Equirect ? "1" : "0"},
         {"SKY_PER_PIXEL_MARCH", use_sky_view ? "0" : "1"}, ms_define, {"SKY_OPAQUE", opaque ? "1" : "0"},
-        {"SKY_CLOUDS", scene.clouds.enabled ? "1" : "0"}},
-       reason, per_pixel, per_pixel});
+        {"SKY_CLOUDS", clouds ? "1" : "0"}, {"CLOUD_SHADOW_MAP", shadow_map}},
+       reason, per_pixel, per_pixel_loops});
 }
 
 }  // namespace

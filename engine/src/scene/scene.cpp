@@ -140,14 +140,15 @@ void readClouds(const nlohmann::json& a, CloudsDesc& c) {
   c.phase = parseCloudPhase(phase);
   if (a.contains("quality")) {
     const auto& q = a["quality"];
-    rejectUnknown(q, {"steps", "light_steps", "shadow_map", "shadow_map_size", "resolution_scale", "reprojection",
-                      "reprojection_pixels", "pass"},
+    rejectUnknown(q, {"steps", "light_steps", "shadow_map", "shadow_map_size", "shadow_atmosphere", "resolution_scale",
+                      "reprojection", "reprojection_pixels", "pass"},
                   "clouds.quality");
     CloudQuality& o = c.quality;
     read(q, "steps", o.steps, "clouds.quality");
     read(q, "light_steps", o.light_steps, "clouds.quality");
     read(q, "shadow_map", o.shadow_map, "clouds.quality");
     read(q, "shadow_map_size", o.shadow_map_size, "clouds.quality");
+    read(q, "shadow_atmosphere", o.shadow_atmosphere, "clouds.quality");
     read(q, "resolution_scale", o.resolution_scale, "clouds.quality");
     read(q, "reprojection", o.reprojection, "clouds.quality");
     read(q, "reprojection_pixels", o.reprojection_pixels, "clouds.quality");

@@ -24,9 +24,9 @@ void runTerrainPass(PassContext& ctx, const PlannedPass& pass) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glUseProgram(program);
-  glProgramUniform1i(program, 0, scene.terrain.cells);
-  glProgramUniform1f(program, 1, static_cast<float>(scene.terrain.extent_m));
-  glProgramUniform1f(program, 2, static_cast<float>(scene.terrain.height_m));
+  glProgramUniform1i(program, 4, scene.terrain.cells);  // terrain.vert: locations 4-6
+  glProgramUniform1f(program, 5, static_cast<float>(scene.terrain.extent_m));
+  glProgramUniform1f(program, 6, static_cast<float>(scene.terrain.height_m));
   glProgramUniform3f(program, 3, static_cast<float>(scene.terrain.albedo[0]), static_cast<float>(scene.terrain.albedo[1]),
                      static_cast<float>(scene.terrain.albedo[2]));
   glBindVertexArray(ctx.empty_vao);
