@@ -53,7 +53,7 @@ const std::vector<FlagSpec> kFlags = {
     {"--out", true, false, "CSV file to write (default docs/bench/atmosphere.csv in the source tree)"},
     {"--plot", true, false, "PNG plot to write: error p95 against frame time (default: --out with .png)"},
     {"--frames", true, false, "timed frames per row; medians are reported [1, 1000] (default 5, --quick 2)"},
-    {"--quick", false, false, "smoke test: 4 rows (--clouds: 3), 2 frames each"},
+    {"--quick", false, false, "4 rows (BF 32x8, H def, D def, D low; --clouds: 3), 2 frames each"},
     {"--clouds", false, false, "the cloud knobs instead (default --out docs/bench/clouds.csv)"},
 };
 
@@ -150,8 +150,9 @@ std::vector<Row> benchRows(bool quick) {
   using M = sky::MultipleScatteringModel;
   const sky::AtmosphereQuality def;
   if (quick) {
-    return {bruteRow(8, 2), lutRow(M::Hillaire, "hillaire", "preset", "H def", def),
-            lutRow(M::Directional, "directional", "preset", "D def", def), perPixelRow(8)};
+    return {bruteRow(32, 8), lutRow(M::Hillaire, "hillaire", "preset", "H def", def),
+            lutRow(M::Directional, "directional", "preset", "D def", def),
+            lutRow(M::Directional, "directional", "preset", "D low", lowQuality())};
   }
   std::vector<Row> rows;
   // Brute force: 4x the steps per row along both axes (64x16 takes ~13 s a frame here; 128x32

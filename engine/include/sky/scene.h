@@ -139,7 +139,10 @@ struct CloudsDesc {
   double droplet_diameter_um = 20;        // [5, 50]
   bool ambient = true;
   int ms_octaves = 1;                    // [1, 8]; 1 = single scattering
-  double ms_attenuation = 0.5, ms_contribution = 0.5, ms_eccentricity = 0.5;  // Wrenninge a, b, c in (0, 1]
+  // Wrenninge a, b, c in (0, 1]. a = 0.25, b = 0.7 instead of the customary 0.5, 0.5: fitted at
+  // equal cost against the full multiple-scattering reference (sky-bench --clouds), 3 octaves
+  // with ambient: 4x4-block RMSE 45% -> 15%, image mean -53% -> -4% (docs/bench/README.md).
+  double ms_attenuation = 0.25, ms_contribution = 0.7, ms_eccentricity = 0.5;
   bool powder = false;
   CloudQuality quality;
   bool operator==(const CloudsDesc&) const = default;
