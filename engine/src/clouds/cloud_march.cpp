@@ -7,22 +7,10 @@
 namespace sky {
 namespace {
 
-gl::Texture makeTarget(int w, int h, GLenum format) {
-  gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(t.id(), 1, format, w, h);
-  // Linear: the composite upsamples a reduced-resolution target; at scale 1 it samples texel
-  // centres, where linear filtering returns the texel.
-  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return t;
-}
-
 void ensureTargets(CloudTargets& t, int w, int h) {
   if (t && t.width == w && t.height == h) return;
-  t.layer = makeTarget(w, h, GL_RGBA32F);
-  t.distance = makeTarget(w, h, GL_R32F);
+  t.layer = gl::createLinearClampTexture2D(w, h, GL_RGBA32F);
+  t.distance = gl::createLinearClampTexture2D(w, h, GL_R32F);
   t.framebuffer = gl::createFramebuffer();
   glNamedFramebufferTexture(t.framebuffer.id(), GL_COLOR_ATTACHMENT0, t.layer.id(), 0);
   glNamedFramebufferTexture(t.framebuffer.id(), GL_COLOR_ATTACHMENT1, t.distance.id(), 0);

@@ -11,17 +11,6 @@
 namespace sky {
 namespace {
 
-gl::Texture makeHistoryTarget(int w, int h, GLenum format) {
-  gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(t.id(), 1, format, w, h);
-  // Linear: a moved camera reads the history between texel centres.
-  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return t;
-}
-
 // The field's origin q0 = offset_m + wind_mps time_s (docs/clouds.md section 1), in double.
 void fieldOrigin(const CloudsDesc& c, double q0[2]) {
   for (int i = 0; i < 2; ++i) q0[i] = c.offset_m[i] + c.wind_mps[i] * c.time_s;
@@ -68,8 +57,8 @@ void CloudReprojection::release() {
 void CloudReprojection::ensureHistory(int w, int h) {
   if (historyAllocated() && width_ == w && height_ == h) return;
   for (History& hist : history_) {
-    hist.layer = makeHistoryTarget(w, h, GL_RGBA32F);
-    hist.aux = makeHistoryTarget(w, h, GL_RG32F);
+    hist.layer = gl::createLinearClampTexture2D(w, h, GL_RGBA32F);
+    hist.aux = gl::createLinearClampTexture2D(w, h, GL_RG32F);
     hist.framebuffer = gl::createFramebuffer();
     glNamedFramebufferTexture(hist.framebuffer.id(), GL_COLOR_ATTACHMENT0, hist.layer.id(), 0);
     glNamedFramebufferTexture(hist.framebuffer.id(), GL_COLOR_ATTACHMENT1, hist.aux.id(), 0);

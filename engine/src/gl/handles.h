@@ -54,6 +54,18 @@ inline Texture createTexture(GLenum target) {
   glCreateTextures(target, 1, &id);
   return Texture(id);
 }
+// A single-level 2D texture, linearly filtered and clamped at the edges: the storage of render
+// targets that later passes read between texel centres (reduced-resolution or reprojected).
+inline Texture createLinearClampTexture2D(int width, int height, GLenum format) {
+  Texture t = createTexture(GL_TEXTURE_2D);
+  glTextureStorage2D(t.id(), 1, format, width, height);
+  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
 inline Buffer createBuffer() {
   GLuint id = 0;
   glCreateBuffers(1, &id);
