@@ -98,7 +98,7 @@ struct Renderer::Impl {
   CloudTargets cloud_targets;
   CloudReprojection cloud_reprojection;  // clouds.quality.reprojection: history and blue-noise jitter
   CloudShadowMap cloud_shadow_map;
-  LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
+  LutTexture transmittance_lut, sun_transmittance_lut, irradiance_lut, sky_view_lut;
   MultipleScatteringLuts multiple_scattering;
   AerialPerspectiveLut aerial_perspective;
   Scene scene;
@@ -135,6 +135,7 @@ struct Renderer::Impl {
   }
   void bindLuts() const {
     glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
+    glBindTextureUnit(binding::kUnitSunTransmittance, sun_transmittance_lut.id());
     glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering.total.id());
     glBindTextureUnit(binding::kUnitIrradiance, irradiance_lut.id());
     glBindTextureUnit(binding::kUnitSkyView, sky_view_lut.id());
@@ -273,7 +274,7 @@ std::vector<PassTime> Renderer::renderFrame() {
     if (pass.name == "brute_force_sky") runBruteForceSky(ctx, pass);
     else if (pass.name == "transmittance_lut") {
       runTransmittanceLut(m.shaders, {q.transmittance_width, q.transmittance_height, q.transmittance_segments},
-                          m.transmittance_lut);
+                          m.transmittance_lut, m.sun_transmittance_lut);
     } else if (pass.name == "multiple_scattering_lut") {
       runMultipleScatteringLut(m.shaders, q, pass.defines, m.multiple_scattering);
     } else if (pass.name == "irradiance_lut") {
@@ -349,7 +350,8 @@ void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const
 std::vector<std::string> Renderer::allocatedTextures() const {
   std::vector<std::string> names = impl_->targets.names();
   const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
+      {"transmittance_lut", &impl_->transmittance_lut}, {"sun_transmittance_lut", &impl_->sun_transmittance_lut},
+      {"multiple_scattering_lut", &impl_->multiple_scattering.total},
       {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
   for (const auto& [name, lut] : luts) {
     if (*lut) names.push_back(name);
@@ -372,7 +374,8 @@ std::vector<std::string> Renderer::allocatedTextures() const {
 
 GLuint Renderer::lutTexture(const std::string& name) const {
   const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
+      {"transmittance_lut", &impl_->transmittance_lut}, {"sun_transmittance_lut", &impl_->sun_transmittance_lut},
+      {"multiple_scattering_lut", &impl_->multiple_scattering.total},
       {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
   for (const auto& [n, lut] : luts) {
     if (name == n) return lut->id();

@@ -132,6 +132,9 @@ Spectrum cloudAmbientRadiance(const Atmosphere& atm, const CloudParams& params, 
   o.grid.n_mu_s = 16;
   o.grid.n_mu_half = 12;
   o.grid.n_phi = 13;
+  // A day sky: most mu_s nodes above the horizon, the mu nodes as before the twilight defaults.
+  o.grid.twilight_node_share = 0.3;
+  o.grid.mu_distance_share = 0.5;
   o.table_r = 64;
   o.table_x = 128;
   o.table_sun_u = 256;

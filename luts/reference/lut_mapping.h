@@ -12,9 +12,13 @@ namespace sky::ref::lut {
 using Number = double;
 using vec2 = glm::dvec2;
 using std::acos;
+using std::asin;
+using std::cos;
+using std::sin;
 using std::clamp;
 using std::floor;
 using std::max;
+using std::min;
 using std::sqrt;
 
 #define LUT_FN inline

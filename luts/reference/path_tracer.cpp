@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -13,6 +15,7 @@
 #include "geometry.h"
 #include "mc_common.h"
 #include "phase.h"
+#include "shadow_forcing.h"
 #include "single_scattering.h"
 
 namespace sky::ref {
@@ -37,6 +40,13 @@ struct Scene {
   double cos_sun_radius = 1;
   double rb = 0, rt = 0;
   int max_orders = -1;
+  std::shared_ptr<const ShadowForcing> shadow;  // null: delta tracking everywhere
+};
+
+// Per-thread buffers of a path.
+struct PathScratch {
+  std::vector<MajorantPiece> pieces;
+  ForcedSegment segment;
 };
 
 struct CameraRay {
@@ -97,8 +107,78 @@ double mixturePhase(const Scene& s, const double* rho, size_t l, double cos_thet
 
 // One path from a first vertex (in the medium, or on the ground) whose weight already carries
 // the vertex's albedo factor. Returns the radiance it scores (per unit E_sun... times E_sun).
+// The forced, sun-aware collision pdf (shadow_forcing.h) on the segment x + t d, t in [0, t_end],
+// for wavelength l; false if no interval sees the sun (then the caller delta-tracks).
+bool buildForcedSegment(const Scene& s, size_t l, const TrackRay& ray, double t_end, ForcedSegment& seg) {
+  constexpr int K = ShadowForcing::kIntervals;
+  // Pieces between the segment's start, its lowest point (where the density peaks), the exit
+  // from the shadow (where the lit part begins: its penumbra edge must fall in a narrow
+  // interval) and its end; K / (number of pieces) intervals each, dense at the piece's start
+  // (edges a + (b - a) (u + u^2) / 2).
+  const double t_low = -(ray.o.x * ray.d.x + ray.o.y * ray.d.y + ray.o.z * ray.d.z);
+  const double t_lit = s.shadow->shadowExit(ray.o, ray.d, s.sun_dir, t_end);
+  double cuts[4] = {0, 0, 0, t_end};
+  int n_cuts = 1;
+  for (double c : {t_low, t_lit})
+    if (c > 1e-6 * t_end && c < (1 - 1e-6) * t_end) cuts[n_cuts++] = c;
+  if (n_cuts == 3 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);
+  cuts[n_cuts] = t_end;
+  const int pieces = n_cuts, per = K / pieces;
+  seg.t.clear();
+  for (int p = 0; p < pieces; ++p) {
+    const int n = p + 1 == pieces ? K - per * (pieces - 1) : per;
+    for (int i = 0; i < n; ++i) {
+      const double u = static_cast<double>(i) / n;
+      seg.t.push_back(cuts[p] + (cuts[p + 1] - cuts[p]) * 0.5 * (u + u * u));
+    }
+  }
+  seg.t.push_back(t_end);
+  // f = sigma_s T~ at the edges (T~ by the trapezoid rule), T~_sun at the edges.
+  double rho[kMaxComponents], f[K + 1], ts[K + 1];
+  double tau = 0, sig_prev = 0;
+  for (int i = 0; i <= K; ++i) {
+    const double t = seg.t[static_cast<size_t>(i)];
+    densitiesAt(s, ray, t, rho);
+    const double sig_t = sigmaTAt(s, rho, l);
+    if (i > 0) tau += 0.5 * (sig_prev + sig_t) * (t - seg.t[static_cast<size_t>(i) - 1]);
+    sig_prev = sig_t;
+    f[i] = sigmaSAt(s, rho, l) * std::exp(-tau);
+    const Vec3 p = ray.at(t);
+    const double r = mc::length(p);
+    ts[i] = f[i] > 0 ? s.shadow->sunTransmittance(l, r, mc::dot(p, s.sun_dir) / r) : 0.0;
+  }
+  seg.transmittance_end = std::exp(-tau);
+  // Per interval the shape f_i exp(-kappa (t - t_i)) through both end values (exact for an
+  // exponential), its mass m_i, and the sun's share by the mean of its end values.
+  seg.kappa.resize(K);
+  seg.cdf.assign(K + 1, 0.0);
+  double mass[K], mass_sun[K], sum_view = 0, sum_sun = 0;
+  for (int i = 0; i < K; ++i) {
+    const double dt = seg.t[static_cast<size_t>(i) + 1] - seg.t[static_cast<size_t>(i)];
+    double kappa = 0, m = 0.5 * (f[i] + f[i + 1]) * dt;
+    if (f[i] > 0 && f[i + 1] > 0 && dt > 0) {
+      kappa = std::log(f[i] / f[i + 1]) / dt;
+      if (std::abs(kappa * dt) > 1e-6) m = (f[i] - f[i + 1]) / kappa;
+    }
+    seg.kappa[static_cast<size_t>(i)] = kappa;
+    mass[i] = m;
+    mass_sun[i] = m * 0.5 * (ts[i] + ts[i + 1]);
+    sum_view += mass[i];
+    sum_sun += mass_sun[i];
+  }
+  if (!(sum_sun > 0) || !(sum_view > 0)) return false;
+  double acc = 0;
+  for (int i = 0; i < K; ++i) {
+    acc += 1e-3 / K + 0.5 * mass[i] / sum_view + 0.5 * mass_sun[i] / sum_sun;
+    seg.cdf[static_cast<size_t>(i) + 1] = acc;
+  }
+  for (double& c : seg.cdf) c /= acc;
+  return true;
+}
+
 double tracePath(const Scene& s, size_t l, Vec3 x, Vec3 d, bool on_ground, double* rho, double w,
-                 Rng& rng, TrackingStats& st, std::vector<MajorantPiece>& scratch) {
+                 Rng& rng, TrackingStats& st, PathScratch& ps) {
+  std::vector<MajorantPiece>& scratch = ps.pieces;
   const double e_sun = s.atm->solar_irradiance[l];
   const double albedo = s.atm->ground_albedo[l];
   const double rr_threshold = 0.1 * w;
@@ -118,8 +198,15 @@ double tracePath(const Scene& s, size_t l, Vec3 x, Vec3 d, bool on_ground, doubl
     }
     if (s.max_orders >= 0 && order >= s.max_orders) break;
     if (!mc::russianRoulette(w, rr_threshold, rng)) break;
-    // New direction.
-    if (on_ground) {
+    // New direction. From an umbra vertex, with probability kGuideShare a guided direction
+    // (shadow_forcing.h), weighted by kernel / (mixture pdf) (one-sample MIS, balance heuristic).
+    const Vec3 d_in = d;
+    const double r_v = on_ground ? s.rb : std::max(mc::length(x), s.rb);
+    const bool umbra = s.shadow && s.shadow->inUmbra(r_v, mc::dot(x, s.sun_dir) / mc::length(x));
+    const double share = ShadowForcing::kGuideShare;
+    if (umbra && rng.uniform() < share) {
+      d = s.shadow->sampleGuide(mc::normalize(x), r_v, s.sun_dir, on_ground, rng.uniform(), rng.uniform());
+    } else if (on_ground) {
       d = mc::sampleCosineHemisphere(mc::normalize(x), rng.uniform(), rng.uniform());
     } else {
       // Pick the scattering component by sigma_s, then its phase function: the direction pdf is
@@ -138,6 +225,15 @@ double tracePath(const Scene& s, size_t l, Vec3 x, Vec3 d, bool on_ground, doubl
           samplePhaseCos(s.atm->components[pick].phase, rng.uniform(), rng.uniform());
       d = mc::rotateAbout(d, cos_theta, 2 * std::numbers::pi * rng.uniform());
     }
+    if (umbra) {
+      const Vec3 n = mc::normalize(x);
+      const double kernel = on_ground ? std::max(mc::dot(d, n), 0.0) * std::numbers::inv_pi
+                                      : mixturePhase(s, rho, l, mc::dot(d, d_in));
+      const double pdf = (1 - share) * kernel + share * s.shadow->guidePdf(n, r_v, s.sun_dir, on_ground, d);
+      w *= pdf > 0 ? kernel / pdf : 0.0;
+      { static const double dbg = getenv("PTDBG") ? atof(getenv("PTDBG")) : 0; if (dbg > 0 && kernel/pdf > 2.01) std::fprintf(stderr, "  guide factor %g\n", kernel/pdf); }
+      if (!(w > 0)) break;
+    }
     // Free flight to the next collision (first real collision over all components) or to the
     // boundary of the shell.
     const double r = on_ground ? s.rb : std::max(mc::length(x), s.rb);
@@ -145,6 +241,31 @@ double tracePath(const Scene& s, size_t l, Vec3 x, Vec3 d, bool on_ground, doubl
     const bool to_ground = rayHitsGround(r, mu, s.rb);
     const double t_end = to_ground ? distanceToGround(r, mu, s.rb) : distanceToTop(r, mu, s.rt);
     const TrackRay ray(x, d);
+    if (s.shadow) {
+      const double r_x = std::max(mc::length(x), s.rb);
+      if (s.shadow->inUmbra(r_x, mc::dot(x, s.sun_dir) / r_x) &&
+          s.shadow->segmentLeavesUmbra(x, d, t_end, s.sun_dir) && buildForcedSegment(s, l, ray, t_end, ps.segment)) {
+        // Forced collision: the ground with probability P_g, else a medium point from q.
+        const double p_ground = to_ground ? std::clamp(ps.segment.transmittance_end, 0.05, 0.95) : 0.0;
+        if (rng.uniform() < p_ground) {
+          w *= transmittance(s, l, ray, 0.0, t_end, rng, st, scratch) / p_ground * albedo;
+          x = s.rb * mc::normalize(ray.at(t_end));
+          on_ground = true;
+        } else {
+          double pdf = 0;
+          const double u1 = rng.uniform(), u2 = rng.uniform();
+          const double t = ps.segment.sample(u1, u2, pdf);
+          const double T = transmittance(s, l, ray, 0.0, t, rng, st, scratch);
+          x = ray.at(t);
+          densitiesAt(s, ray, t, rho);
+          w *= pdf > 0 ? T * sigmaSAt(s, rho, l) / (pdf * (1 - p_ground)) : 0.0;
+          { static const double dbg = getenv("PTDBG") ? atof(getenv("PTDBG")) : 0; const double f = pdf > 0 ? T * sigmaSAt(s, rho, l) / (pdf * (1 - p_ground)) : 0.0; if (dbg > 0 && f > 3) std::fprintf(stderr, "  forced factor %g at t=%g of %g (t_lit %g) r-R=%g T=%g\n", f, t, t_end, s.shadow->shadowExit(ray.o, ray.d, s.sun_dir, t_end), mc::length(x)-s.rb, T); }
+          on_ground = false;
+        }
+        if (!(w > 0)) break;
+        continue;
+      }
+    }
     double t_hit = t_end;
     bool collided = false;
     for (size_t c = 0; c < s.n_comp; ++c) {
@@ -232,6 +353,11 @@ CameraRay makeCameraRay(const Scene& s, const ViewQuery& q) {
   return v;
 }
 
+int threadCount(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 Scene makeScene(const Atmosphere& atm, const ViewQuery& q, const PathTraceOptions& o) {
   Scene s;
   s.atm = &atm;
@@ -264,12 +390,10 @@ Scene makeScene(const Atmosphere& atm, const ViewQuery& q, const PathTraceOption
   s.sun_dir = {std::sin(q.sun_zenith), 0.0, std::cos(q.sun_zenith)};
   s.cos_sun_radius = std::cos(atm.sun_angular_radius_rad);
   s.max_orders = o.max_orders;
+  // The twilight strategy only where some vertex can be in the umbra: the sun below the
+  // horizon of the atmosphere's top seen from somewhere, i.e. always unless switched off.
+  if (o.shadow_forcing) s.shadow = std::make_shared<ShadowForcing>(atm, s.sigma_t, threadCount(o.threads));
   return s;
-}
-
-int threadCount(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 }  // namespace
@@ -293,7 +417,8 @@ RadianceEstimate pathTraceRadiance(const Atmosphere& atm, const ViewQuery& query
 
   auto body = [&](long first, long last, Tally& tally) {
     TrackingStats st;
-    std::vector<MajorantPiece> scratch;
+    PathScratch ps;
+    std::vector<MajorantPiece>& scratch = ps.pieces;
     double rho[kMaxComponents];
     for (long i = first; i < last; ++i) {
       for (size_t l = 0; l < n_wl; ++l) {
@@ -317,14 +442,15 @@ RadianceEstimate pathTraceRadiance(const Atmosphere& atm, const ViewQuery& query
             const double sig_s = sigmaSAt(s, rho, l);
             if (sig_s > 0)
               L += tracePath(s, l, view.ray.at(t), view.ray.d, false, rho, T_a * sig_s / q, rng,
-                             st, scratch);
+                             st, ps);
           }
           if (view.hits_ground && T_view > 0 && s.max_orders != 0) {
             const Vec3 xg = s.rb * mc::normalize(view.ray.at(view.t_out));
             L += tracePath(s, l, xg, view.ray.d, true, rho, T_view * atm.ground_albedo[l], rng,
-                           st, scratch);
+                           st, ps);
           }
         }
+        { static const double dbg = getenv("PTDBG") ? atof(getenv("PTDBG")) : 0; if (dbg > 0 && L > dbg) std::fprintf(stderr, "BIG l=%zu i=%ld L=%g\n", l, i, L); }
         tally.add(l, L);
         tally.add(n_wl + l, view.hits_ground ? 0.0 : T_view);
       }

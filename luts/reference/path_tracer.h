@@ -34,6 +34,8 @@ struct PathTraceOptions {
   int threads = 0;                // 0: std::thread::hardware_concurrency()
   bool progress = false;          // progress lines on stderr
   double majorant_scale = 1;      // test hook only: < 1 makes majorants too small on purpose
+  bool shadow_forcing = true;     // forced, sun-aware collisions from vertices in the umbra
+                                  // (shadow_forcing.h); false: delta tracking everywhere
 };
 
 struct RadianceEstimate {

@@ -8,16 +8,8 @@
 namespace sky::ref {
 
 namespace {
-constexpr double kElevationShape = 0.3;  // a in e = (pi/2) w (a + (1 - a)|w|)
 constexpr double kHalfPi = std::numbers::pi / 2;
-
-double elevationOfW(double w) { return kHalfPi * w * (kElevationShape + (1 - kElevationShape) * std::abs(w)); }
-double wOfElevation(double e) {
-  // Solve (1 - a) w^2 + a w - |e| / (pi/2) = 0 for w >= 0, then restore the sign.
-  const double a = kElevationShape, E = std::abs(e) / kHalfPi;
-  const double w = (-a + std::sqrt(a * a + 4 * (1 - a) * E)) / (2 * (1 - a));
-  return std::copysign(w, e);
-}
+constexpr double kDeg = std::numbers::pi / 180;
 
 void split(double f, size_t n, size_t& i0, double& u) {
   const double c = std::clamp(f, 0.0, static_cast<double>(n - 1));
@@ -44,19 +36,24 @@ double fromTable(const std::vector<double>& t, double c) {
 ScatteringGrid::ScatteringGrid(double rb, double rt, const GridResolution& res)
     : rb_(rb), rt_(rt), H_(std::sqrt(rt * rt - rb * rb)),
       nr_(static_cast<size_t>(res.n_r)), ns_(static_cast<size_t>(res.n_mu_s)),
-      kh_(static_cast<size_t>(res.n_mu_half)), np_(static_cast<size_t>(res.n_phi)) {
+      kh_(static_cast<size_t>(res.n_mu_half)), np_(static_cast<size_t>(res.n_phi)),
+      distance_share_(res.mu_distance_share) {
   if (res.n_r < 2 || res.n_mu_s < 2 || res.n_mu_half < 2 || res.n_phi < 2)
     throw std::invalid_argument("scattering grid: every resolution must be >= 2");
   for (size_t i = 0; i < nr_; ++i) {
     const double rho = H_ * static_cast<double>(i) / static_cast<double>(nr_ - 1);
     r_.push_back(i + 1 == nr_ ? rt : std::sqrt(rb * rb + rho * rho));
   }
-  const double e_min = std::max(-std::asin(H_ / rt) - 20.0 * std::numbers::pi / 180.0, -1.5);
-  w_min_ = wOfElevation(e_min);
-  for (size_t j = 0; j < ns_; ++j) {
-    const double w = w_min_ + (1 - w_min_) * static_cast<double>(j) / static_cast<double>(ns_ - 1);
-    mu_s_.push_back(j + 1 == ns_ ? 1.0 : std::sin(elevationOfW(w)));
-  }
+  e_min_ = std::max(-std::asin(H_ / rt) - 20.0 * kDeg, -1.5);
+  e_knee_ = std::clamp(res.twilight_knee_deg * kDeg, e_min_ + 1e-3, kHalfPi - 1e-3);
+  knee_ = std::clamp(std::round(res.twilight_node_share * static_cast<double>(ns_ - 1)), 1.0,
+                     static_cast<double>(ns_) - 2.0);
+  if (ns_ < 3) knee_ = 1.0;
+  // The day piece's exponent makes its first step the twilight spacing (continuous spacing).
+  const double spacing = (e_knee_ - e_min_) / knee_, day_nodes = static_cast<double>(ns_ - 1) - knee_;
+  power_ = day_nodes > 1 ? std::max(1.0, std::log((kHalfPi - e_knee_) / spacing) / std::log(day_nodes)) : 1.0;
+  for (size_t j = 0; j < ns_; ++j)
+    mu_s_.push_back(j + 1 == ns_ ? 1.0 : std::sin(elevationOfIndex(static_cast<double>(j))));
   for (size_t l = 0; l < np_; ++l)
     phi_.push_back(std::numbers::pi * static_cast<double>(l) / static_cast<double>(np_ - 1));
   for (size_t i = 0; i < nr_; ++i)
@@ -73,14 +70,11 @@ double ScatteringGrid::horizonMu(double r) const {
   return -std::sqrt((r - rb_) * (r + rb_)) / r;
 }
 
-// x of a direction = kDistanceShare x_distance + (1 - kDistanceShare) x_angle, where x_distance
+// x of a direction = s x_distance + (1 - s) x_angle (s = GridResolution::mu_distance_share), where x_distance
 // is Bruneton's normalised distance to the boundary (dense at the horizon) and x_angle the angle
 // from the zenith (sky half) or nadir (ground half) over the angle to the horizon. Distance alone
 // leaves the zenith nearly unsampled (at the ground the first sky interval would span 51 deg of
 // zenith angle); the blend keeps both ends resolved.
-namespace {
-constexpr double kDistanceShare = 0.5;
-}
 
 double ScatteringGrid::xOf(double r, double mu, bool ground) const {
   const double rho = std::sqrt(std::max((r - rb_) * (r + rb_), 0.0));
@@ -98,7 +92,7 @@ double ScatteringGrid::xOf(double r, double mu, bool ground) const {
       xd = (d - dmin) / (dmax - dmin);
     }
     const double xa = std::acos(std::clamp(-mu, -1.0, 1.0)) / std::acos(-mu_h);
-    return std::clamp(kDistanceShare * xd + (1 - kDistanceShare) * xa, 0.0, 1.0);
+    return std::clamp(distance_share_ * xd + (1 - distance_share_) * xa, 0.0, 1.0);
   }
   mu = std::max(mu, mu_h);
   const double dmin = rt_ - r, dmax = rho + H_;
@@ -106,7 +100,7 @@ double ScatteringGrid::xOf(double r, double mu, bool ground) const {
   const double d = std::max(-r * mu + std::sqrt(disc), 0.0);
   const double xd = (d - dmin) / (dmax - dmin);
   const double xa = std::acos(std::clamp(mu, -1.0, 1.0)) / std::acos(mu_h);
-  return std::clamp(kDistanceShare * xd + (1 - kDistanceShare) * xa, 0.0, 1.0);
+  return std::clamp(distance_share_ * xd + (1 - distance_share_) * xa, 0.0, 1.0);
 }
 
 double ScatteringGrid::muOfX(double r, double x, bool ground) const {
@@ -131,11 +125,17 @@ double ScatteringGrid::mu(double r, size_t k) const {
   return muOfX(r, 1.0 - static_cast<double>(k - kh_) / den, false);
 }
 
-double ScatteringGrid::wOfMuS(double mu_s) const { return wOfElevation(std::asin(std::clamp(mu_s, -1.0, 1.0))); }
-
+double ScatteringGrid::elevationOfIndex(double f) const {
+  if (f <= knee_) return e_min_ + (e_knee_ - e_min_) * f / knee_;
+  const double day_nodes = static_cast<double>(ns_ - 1) - knee_;
+  return e_knee_ + (kHalfPi - e_knee_) * std::pow((f - knee_) / day_nodes, power_);
+}
 
 double ScatteringGrid::muSCoordinate(double mu_s) const {
-  return (wOfMuS(mu_s) - w_min_) / (1 - w_min_) * static_cast<double>(ns_ - 1);
+  const double e = std::asin(std::clamp(mu_s, -1.0, 1.0));
+  if (e <= e_knee_) return knee_ * (e - e_min_) / (e_knee_ - e_min_);
+  const double day_nodes = static_cast<double>(ns_ - 1) - knee_;
+  return knee_ + day_nodes * std::pow(std::min((e - e_knee_) / (kHalfPi - e_knee_), 1.0), 1 / power_);
 }
 
 double ScatteringGrid::phiCoordinate(double cphi) const {

@@ -35,8 +35,11 @@ namespace sky::ref {
 struct GridResolution {
   int n_r = 32;
   int n_mu_s = 64;
-  int n_mu_half = 24;  // Kh: nodes per half of the mu range
+  int n_mu_half = 32;  // Kh: nodes per half of the mu range
   int n_phi = 25;      // P + 1
+  double twilight_node_share = 0.68;  // share of the mu_s nodes from e_min to the knee
+  double twilight_knee_deg = 3.0;     // sun elevation where the twilight piece ends
+  double mu_distance_share = 0.7;     // weight of the distance coordinate in the mu nodes' x
 };
 
 class ScatteringGrid {
@@ -82,10 +85,11 @@ class ScatteringGrid {
  private:
   double rb_, rt_, H_;
   size_t nr_, ns_, kh_, np_;
-  double w_min_;
+  double distance_share_;
+  double e_min_ = 0, e_knee_ = 0, knee_ = 1, power_ = 1;  // the mu_s node map (see the header)
   std::vector<double> r_, mu_s_, phi_, mu_node_;
   std::vector<double> mus_table_, phi_table_;
-  double wOfMuS(double mu_s) const;
+  double elevationOfIndex(double f) const;  // sun elevation at fractional mu_s node f
   double muSCoordinate(double mu_s) const;  // fractional mu_s node index
   double phiCoordinate(double cos_phi) const;  // fractional phi node index
 };

@@ -23,8 +23,18 @@
 #include "sh_basis.glsl"
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
+#include "planet_shadow.glsl"
 
 
+#ifndef COSINE_PANELS
+#define COSINE_PANELS 2
+#endif
+#ifndef AZIMUTH_CLUSTER
+#define AZIMUTH_CLUSTER 0
+#endif
+#ifndef HIGHER_PANELS
+#define HIGHER_PANELS 1
+#endif
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba32f) uniform image2DArray total;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray order_out;
@@ -47,33 +57,51 @@ void main() {
   const vec3 o = vec3(0.0, 0.0, r0);
   const float H_top = Rt - Rg;
 
-  // Directions: cos(theta) by 8-point Gauss-Legendre on each side of the horizon's cosine (the
-  // field jumps there, from sky to ground), phi on [0, pi] (the field is even in phi, so the half
+  // Directions: cos(theta) by 8 points on each side of the horizon's cosine (the field jumps
+  // there, from sky to ground; below), phi on [0, pi] (the field is even in phi, so the half
   // circle counts twice). `sqrt_directions` is the number of phi samples.
   vec3 c[10];
   for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
   const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
   const int n_phi = sqrt_directions;
-  for (int i = 0; i < 16 * n_phi; ++i) {
-    const int node = i / n_phi;        // 0..15: 8 below the horizon, then 8 above
-    const int side = node / 8;
-    const int gl = node % 8;
-    const float lo = side == 0 ? -1.0 : mu_h, hi = side == 0 ? mu_h : 1.0;
-    const float xg = gl < 4 ? -GL8_NODE[3 - gl] : GL8_NODE[gl - 4];
-    const float wg = gl < 4 ? GL8_WEIGHT[3 - gl] : GL8_WEIGHT[gl - 4];
-    const float cos_t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * xg;
+  const int panels = order == 1 ? COSINE_PANELS : HIGHER_PANELS;
+  for (int i = 0; i < 16 * panels * n_phi; ++i) {
+    const int node = i / n_phi;        // 8 panels per side: below the horizon, then above
+    const int side = node / (8 * panels);
+    const int gl = node % 8, panel = (node / 8) % panels;
+    const float xg = (float(panel) + 0.5 * (1.0 + (gl < 4 ? -GL8_NODE[3 - gl] : GL8_NODE[gl - 4]))) / float(panels) * 2.0 - 1.0;
+    const float wg = (gl < 4 ? GL8_WEIGHT[3 - gl] : GL8_WEIGHT[gl - 4]) / float(panels);
+    // cos(theta) = mu_h -+ span v^2 with v = (1 + x) / 2 by Gauss-Legendre, dense at the horizon:
+    // seen from a point in the planet's shadow, the light comes from the lit atmosphere just
+    // above and below the sunward horizon, a band of a few degrees that plain Gauss-Legendre in
+    // cos(theta) resolved poorly (its order-1 field was 0.3-1.6x off per channel 6-16 deg into
+    // the shadow, independent of the steps and azimuths).
+    const float v = 0.5 * (1.0 + xg);
+    const float span = side == 0 ? 1.0 + mu_h : 1.0 - mu_h;
+    const float cos_t = side == 0 ? mu_h - span * v * v : mu_h + span * v * v;
+#if AZIMUTH_CLUSTER
+    const float tq = (float(i % n_phi) + 0.5) / float(n_phi);
+    const float phi = PI * tq * tq;
+    const float dir_weight = span * v * wg * 4.0 * PI * tq / float(n_phi);
+#else
     const float phi = PI * (float(i % n_phi) + 0.5) / float(n_phi);
-    const float dir_weight = 0.5 * (hi - lo) * wg * 2.0 * PI / float(n_phi);
+    const float dir_weight = span * v * wg * 2.0 * PI / float(n_phi);
+#endif
     const float sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), cos_t);
     const float nu = dot(d, s);
     const float t_ground = distanceToGround(r0, cos_t, h, Rg);
     const bool hits_ground = t_ground >= 0.0;
     const float D = hits_ground ? t_ground : distanceToTopFromInside(r0, cos_t, h - H_top, Rt);
-    vec3 T = vec3(1.0), L = vec3(0.0);
-    const float dt = D / float(ray_steps);
+    vec3 L = vec3(0.0), T = vec3(1.0);
+    // Uniform steps, in pieces where the ray crosses the edge of the planet's shadow
+    // (planet_shadow.glsl): from a texel in the shadow the light comes from the lit part of the
+    // ray beyond it, which whole-ray steps (37 km on a horizontal ray) step over.
+    const MarchPieces pieces = shadowPieces(o, h, d, s, D, ray_steps);
     for (int k = 0; k < ray_steps; ++k) {
-      const vec3 p = o + (float(k) + 0.5) * dt * d;
+      float t, dt;
+      pieceStep(pieces, k, false, t, dt);
+      const vec3 p = o + t * d;
       const float r = length(p);
       const float hp = r - Rg;
       const float mu_sp = dot(p, s) / r;
@@ -100,16 +128,24 @@ void main() {
     if (hits_ground) {
       const vec3 p = o + D * d;
       const float mu_g = dot(normalize(p), s);
-      const vec3 E = order == 1 ? max(mu_g, 0.0) * lookupSunTransmittance(Rg, mu_g)
+      const vec3 E = order == 1 ? lookupSunIrradiance(Rg, mu_g)
                                 : shIrradianceUp(previous_order, multipleScatteringUvFromHMuS(Rg, Rt, 0.0, mu_g, lut_size));
       L += T * atmosphere.ground_albedo.rgb / PI * E;
     }
     for (int k = 0; k < 10; ++k) c[k] += dir_weight * L * shBasis(k, d.z, d.x, sin_t * sin_t);
   }
 
+  // Both images are stored as sh_encoding.glsl says: ln c_0, then c_k / c_0.
+  vec3 t[10];
+  const vec3 t0_before = order == 1 ? vec3(0.0) : shDecodeC0(imageLoad(total, ivec3(texel, 0)).rgb);
   for (int k = 0; k < 10; ++k) {
-    const vec3 before = order == 1 ? vec3(0.0) : imageLoad(total, ivec3(texel, k)).rgb;
-    imageStore(total, ivec3(texel, k), vec4(before + c[k], 1.0));
-    imageStore(order_out, ivec3(texel, k), vec4(c[k], 1.0));
+    const vec3 before = order == 1 ? vec3(0.0) : k == 0 ? t0_before : t0_before * imageLoad(total, ivec3(texel, k)).rgb;
+    t[k] = before + c[k];
+  }
+  imageStore(total, ivec3(texel, 0), vec4(shEncodeC0(t[0]), 1.0));
+  imageStore(order_out, ivec3(texel, 0), vec4(shEncodeC0(c[0]), 1.0));
+  for (int k = 1; k < 10; ++k) {
+    imageStore(total, ivec3(texel, k), vec4(shEncodeRatio(t[k], t[0]), 1.0));
+    imageStore(order_out, ivec3(texel, k), vec4(shEncodeRatio(c[k], c[0]), 1.0));
   }
 }

@@ -1,4 +1,5 @@
 #version 450 core
+#extension GL_GOOGLE_include_directive : enable
 // directional_ms_tail: the orders above the last explicit one (N) of directional_ms_lut, as a
 // geometric series with one ratio per channel for the whole atmosphere,
 //   q = sum_texels c^N_0 / sum_texels c^{N-1}_0   (c_0: the isotropic SH coefficient),
@@ -7,6 +8,8 @@
 // property; a per-texel ratio is not: in the Earth's shadow each order spreads further in, so
 // c^N / c^{N-1} there approaches 1 and overestimated the twilight sky several-fold (measured).
 // One workgroup: a shared-memory reduction, then every invocation updates its share of texels.
+// All three images are stored as sh_encoding.glsl says (ln c_0, then c_k / c_0).
+#include "sh_encoding.glsl"
 layout(local_size_x = 256) in;
 layout(binding = 0, rgba32f) uniform image2DArray total;
 layout(binding = 1, rgba32f) uniform readonly image2DArray last_order;      // c^N
@@ -23,8 +26,8 @@ void main() {
   vec3 a = vec3(0.0), b = vec3(0.0);
   for (int i = id; i < count; i += 256) {
     const ivec2 t = ivec2(i % size.x, i / size.x);
-    a += imageLoad(last_order, ivec3(t, 0)).rgb;
-    b += imageLoad(previous_order, ivec3(t, 0)).rgb;
+    a += shDecodeC0(imageLoad(last_order, ivec3(t, 0)).rgb);
+    b += shDecodeC0(imageLoad(previous_order, ivec3(t, 0)).rgb);
   }
   sum_last[id] = a;
   sum_previous[id] = b;
@@ -40,9 +43,13 @@ void main() {
   const vec3 tail = q / (1.0 - q);
   for (int i = id; i < count; i += 256) {
     const ivec2 t = ivec2(i % size.x, i / size.x);
-    for (int k = 0; k < 10; ++k) {
-      const vec3 c = imageLoad(last_order, ivec3(t, k)).rgb;
-      imageStore(total, ivec3(t, k), vec4(imageLoad(total, ivec3(t, k)).rgb + c * tail, 1.0));
+    const vec3 c0 = shDecodeC0(imageLoad(last_order, ivec3(t, 0)).rgb);
+    const vec3 t0 = shDecodeC0(imageLoad(total, ivec3(t, 0)).rgb);
+    const vec3 t0_new = t0 + c0 * tail;
+    for (int k = 1; k < 10; ++k) {
+      const vec3 ck = c0 * imageLoad(last_order, ivec3(t, k)).rgb, tk = t0 * imageLoad(total, ivec3(t, k)).rgb;
+      imageStore(total, ivec3(t, k), vec4(shEncodeRatio(tk + ck * tail, t0_new), 1.0));
     }
+    imageStore(total, ivec3(t, 0), vec4(shEncodeC0(t0_new), 1.0));
   }
 }

@@ -2,9 +2,9 @@
 #extension GL_GOOGLE_include_directive : enable
 // irradiance_lut: sky irradiance on a horizontal plane, E(h, mu_s) = int_{mu > 0} L_sky(w) mu dw
 // per unit... in W m^-2 nm^-1 (solar irradiance included), with L_sky from marchScattering (all
-// orders: single + the multiple-scattering LUT). Directions: cosine-weighted, stratified
-// (sqrt_directions^2 of them), so E = pi * mean(L). The direct sun is not included (the ground
-// shader adds E_sun T_sun mu_s).
+// orders: single + the multiple-scattering LUT), over sqrt_directions^2 directions (below). The
+// direct sun is not included (the ground
+// shader adds E_sun T_sun mu_s). The texels hold ln E (below).
 #include "../common/constants.glsl"
 #include "../common/bindings.glsl"
 #include "../common/ray_sphere.glsl"
@@ -32,18 +32,25 @@ void main() {
   const float h = h_mu_s.x, mu_s = h_mu_s.y;
   const vec3 o = vec3(0.0, 0.0, Rg + h);
   const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
+  // Directions: mu = u^2 with u at n midpoints (dense at the horizon: in twilight the sky is
+  // brightest just above it, towards the sun, where cosine-weighted directions put none below
+  // 12 deg elevation and the ground came out 10-20% dark), n azimuths on [0, pi] (the field is
+  // symmetric about the sun's vertical plane). E = int L mu dmu dphi = 4 int_0^1 int_0^pi L u^3 du dphi.
   const int n = sqrt_directions;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < n * n; ++i) {
-    // Cosine-weighted: mu = sqrt(u), so pdf = mu / pi.
     const float u = (float(i / n) + 0.5) / float(n);
-    const float phi = 2.0 * PI * (float(i % n) + 0.5) / float(n);
-    const float mu = sqrt(u);
-    const float sin_t = sqrt(max(1.0 - u, 0.0));
+    const float phi = PI * (float(i % n) + 0.5) / float(n);
+    const float mu = u * u;
+    const float sin_t = sqrt(max(1.0 - mu * mu, 0.0));
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), mu);
     bool hits_ground;
     const float D = viewRayLength(Rg + h, h, mu, hits_ground);
-    sum += marchScattering(o, h, d, s, D, ray_steps).radiance;
+    sum += (4.0 * u * u * u) * marchScattering(o, h, d, s, D, ray_steps).radiance;
   }
-  imageStore(irradiance_lut, texel, vec4(PI * sum / float(n * n), 1.0));
+  const vec3 E = sum * PI / float(n * n);
+  // Stored as ln E (floored at 1e-35): filtered bilinearly, E is interpolated geometrically,
+  // exact for an exponential, and into the planet's shadow E falls by about e per degree of the
+  // sun's depth (linear interpolation overestimated the twilight ground by up to 170%).
+  imageStore(irradiance_lut, texel, vec4(log(max(E, vec3(1e-35))), 1.0));
 }

@@ -49,24 +49,76 @@ LUT_FN vec2 transmittanceRMuFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
   return vec2(r, mu);
 }
 
-// Multiple-scattering and irradiance LUTs: altitude linear in [0, Rt - Rg]; mu_s in [-1, 1]
-// through x = 0.5 + 0.5 sign(mu_s) sqrt(|mu_s|), so texels crowd at the horizon, where the
-// twilight values fall by orders of magnitude per degree (a linear mu_s axis, as in Hillaire
-// 2020, overestimated the sky at sun zenith 96 deg by 250% through linear interpolation).
-LUT_FN Number unitFromMuS(Number mu_s) {
-  const Number m = clamp(mu_s, -1.0, 1.0);
-  return 0.5 + 0.5 * (m < 0.0 ? -sqrt(-m) : sqrt(m));
+// Sun transmittance LUT: <T(r, mu')> over the solar disc (angular radius alpha) centred at mu_s,
+// the parts of the disc below the horizon counting 0. Rows as the transmittance LUT (x_r = rho /
+// H); along a row mu_s runs from mu_lo(r) = cos_h - sin_h alpha (the disc just hidden; sin_h =
+// Rg / r, cos_h = -sqrt(1 - sin_h^2)) to 1 as mu_s = mu_lo + (1 - mu_lo) x^2: texels crowd at the
+// horizon, where the disc sets and its rays graze the planet (the transmittance changes by
+// orders of magnitude within the disc there, so the average is not the centre's value: 3% at
+// the zenith of a sun 6 deg below the horizon, 25% near its horizon). Each row is read at the
+// same offset from its own horizon, so the setting edge stays aligned between rows.
+LUT_FN Number sunTransmittanceLowMu(Number Rg, Number r, Number alpha) {
+  const Number sin_h = Rg / max(r, Rg);
+  return -sqrt(max(1.0 - sin_h * sin_h, 0.0)) - sin_h * alpha;
 }
-LUT_FN Number muSFromUnit(Number x) {
-  const Number a = 2.0 * x - 1.0;
-  return a < 0.0 ? -a * a : a * a;
+LUT_FN vec2 sunTransmittanceUvFromRMuS(Number Rg, Number Rt, Number alpha, Number r, Number mu_s, vec2 size) {
+  const Number H = sqrt(max((Rt - Rg) * (Rt + Rg), 0.0));
+  const Number rho = sqrt(max((r - Rg) * (r + Rg), 0.0));
+  const Number lo = sunTransmittanceLowMu(Rg, r, alpha);
+  const Number x = sqrt(clamp((mu_s - lo) / (1.0 - lo), 0.0, 1.0));
+  return vec2(texelCoordFromUnit(x, size.x), texelCoordFromUnit(clamp(rho / H, 0.0, 1.0), size.y));
+}
+LUT_FN vec2 sunTransmittanceRMuSFromUv(Number Rg, Number Rt, Number alpha, vec2 uv, vec2 size) {
+  const Number H = sqrt(max((Rt - Rg) * (Rt + Rg), 0.0));
+  const Number rho = H * unitFromTexelCoord(uv.y, size.y);
+  const Number r = sqrt(rho * rho + Rg * Rg);
+  const Number lo = sunTransmittanceLowMu(Rg, r, alpha);
+  const Number x = unitFromTexelCoord(uv.x, size.x);
+  return vec2(r, min(lo + (1.0 - lo) * x * x, 1.0));
+}
+
+// Multiple-scattering and irradiance LUTs: altitude linear in [0, Rt - Rg]; the sun relative to
+// the horizon seen from the point (mu_h = -sqrt(1 - (Rg / r)^2), the cosine of its zenith angle):
+//   x in [0.5, 1] (sun above that horizon): mu_s = mu_h + (1 - mu_h) u^2, u = 2x - 1, so texels
+//     crowd where the sun sets, as the sqrt map of mu_s did for the ground;
+//   x in [0, 0.5) (sun below it, the point in the planet's shadow): the sun's depth below the
+//     horizon, linear, delta = (1 - 2x) kTwilightDepth, clamped there (beyond it the field is
+//     < 1e-8 of noon).
+// In the shadow the field falls by about e per degree of depth; measuring the depth from the
+// point's own horizon keeps the shadow's edge (x = 0.5) at the same texel for every altitude
+// (with one mu_s axis for all altitudes it moved from mu_s = 0 at the ground to -0.14 at 60 km,
+// across texels), and the shadow side gets half the texels (a sqrt map of mu_s spent 2.3 deg per
+// texel there and overestimated the sky at sun zenith 96-108 deg by 20-280% median).
+// The depth is evaluated from sin(delta) = mu_h sqrt(1 - mu_s^2) - sqrt(1 - mu_h^2) mu_s, not as a
+// difference of asin's (float asin/acos near the horizon err by ~1e-4 rad).
+const Number kTwilightDepth = 0.41887902047863906;  // 24 deg
+LUT_FN Number lutHorizonMu(Number Rg, Number h) {
+  const Number r = Rg + max(h, 0.0);
+  return -sqrt(max(h, 0.0) * (r + Rg)) / r;
+}
+LUT_FN Number unitFromHMuS(Number Rg, Number h, Number mu_s) {
+  const Number mu_h = lutHorizonMu(Rg, h);
+  const Number m = clamp(mu_s, -1.0, 1.0);
+  if (m >= mu_h) return 0.5 + 0.5 * sqrt(clamp((m - mu_h) / (1.0 - mu_h), 0.0, 1.0));
+  const Number sin_delta = mu_h * sqrt(max(1.0 - m * m, 0.0)) - sqrt(max(1.0 - mu_h * mu_h, 0.0)) * m;
+  return 0.5 - 0.5 * min(asin(clamp(sin_delta, 0.0, 1.0)) / kTwilightDepth, 1.0);
+}
+LUT_FN Number muSFromHUnit(Number Rg, Number h, Number x) {
+  const Number mu_h = lutHorizonMu(Rg, h);
+  if (x >= 0.5) {
+    const Number u = 2.0 * x - 1.0;
+    return min(mu_h + (1.0 - mu_h) * u * u, 1.0);
+  }
+  const Number delta = (1.0 - 2.0 * x) * kTwilightDepth;  // mu_s = cos(theta_h + delta)
+  return mu_h * cos(delta) - sqrt(max(1.0 - mu_h * mu_h, 0.0)) * sin(delta);
 }
 LUT_FN vec2 multipleScatteringUvFromHMuS(Number Rg, Number Rt, Number h, Number mu_s, vec2 size) {
-  return vec2(texelCoordFromUnit(unitFromMuS(mu_s), size.x),
+  return vec2(texelCoordFromUnit(unitFromHMuS(Rg, h, mu_s), size.x),
               texelCoordFromUnit(clamp(h / (Rt - Rg), 0.0, 1.0), size.y));
 }
 LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
-  return vec2(unitFromTexelCoord(uv.y, size.y) * (Rt - Rg), muSFromUnit(unitFromTexelCoord(uv.x, size.x)));
+  const Number h = unitFromTexelCoord(uv.y, size.y) * (Rt - Rg);
+  return vec2(h, muSFromHUnit(Rg, h, unitFromTexelCoord(uv.x, size.x)));
 }
 
 // Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r: u = azimuth from the

@@ -73,7 +73,7 @@ void main() {
     if (hits_ground) {
       const vec3 p = o + D * d;
       const float mu_g = dot(normalize(p), s);
-      L += T * atmosphere.ground_albedo.rgb / PI * max(mu_g, 0.0) * lookupSunTransmittance(Rg, mu_g);
+      L += T * atmosphere.ground_albedo.rgb / PI * lookupSunIrradiance(Rg, mu_g);
     }
     L2 += L;
     f_ms += F;

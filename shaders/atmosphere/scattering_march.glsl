@@ -2,10 +2,11 @@
 // functions and the sun's transmittance from the transmittance LUT, plus the multiple-scattering
 // source J_ms of the planned model (multiple_scattering_lookup.glsl):
 //   L = int_0^D T(0,t) E [ sum_i rho_i sigma_s,i p_i(nu) T_sun(t) + J_ms(t, d) ] dt
-// Steps t_i = D ((i + 0.5)/N)^2 (dense near the camera), each integrated with the
-// energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t.
+// Steps dense near the camera, cut at the planet's shadow (marchScattering), or uniform
+// (marchSegment, the froxels), each integrated with the energy-conserving form
+// T (1 - exp(-sigma_t dt)) / sigma_t.
 // Needs constants, ray_sphere, atmosphere_params, medium, phase, lut_mapping,
-// transmittance_lookup, multiple_scattering_lookup.
+// transmittance_lookup, multiple_scattering_lookup; includes planet_shadow.glsl.
 //
 // SCATTERING_CLOUD_SHADOWS 1 (clouds.quality.shadow_atmosphere, aerial_perspective_lut.comp):
 // the single-scattering sun term of each sample is multiplied by the clouds' transmittance
@@ -15,6 +16,8 @@
 #ifndef SCATTERING_CLOUD_SHADOWS
 #define SCATTERING_CLOUD_SHADOWS 0
 #endif
+
+#include "planet_shadow.glsl"
 
 struct MarchResult {
   vec3 radiance;       // W m^-2 sr^-1 nm^-1
@@ -68,17 +71,20 @@ void marchSegment(vec3 o, float h0, vec3 d, vec3 s, float t0, float t1, int step
 }
 
 // The ray starts at o (planet-centred, inside the atmosphere, altitude h0) along unit d; s is the
-// unit sun direction. Steps t_i = D ((i + 0.5)/N)^2, widths D (2i + 1)/N^2.
+// unit sun direction. Steps over [D (i/N)^2, D ((i+1)/N)^2], dense near the camera, where a ray
+// near the ground passes through the densest air; where the ray crosses the edge of the planet's
+// shadow, in pieces (planet_shadow.glsl) each dense at its start; each step integrated with the
+// energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t, the source at its interval's centre.
 MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
   const float r0 = length(o);
   const float mu = dot(o, d) / r0;
   MarchResult m;
   m.radiance = vec3(0.0);
   m.transmittance = vec3(1.0);
-  const float fn = float(steps);
+  const MarchPieces pieces = shadowPieces(o, h0, d, s, D, steps);
   for (int i = 0; i < steps; ++i) {
-    const float t = D * (float(i) + 0.5) * (float(i) + 0.5) / (fn * fn);
-    const float dt = D * (2.0 * float(i) + 1.0) / (fn * fn);
+    float t, dt;
+    pieceStep(pieces, i, true, t, dt);
     vec3 sigma_t;
     const vec3 source = scatteringSourceAt(o, r0, h0, mu, d, s, t, sigma_t);
     m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);

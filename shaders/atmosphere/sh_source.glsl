@@ -4,7 +4,9 @@
 //   B_l(d) = sum_{k in band l} c_k Y_k(d)   (Funk-Hecke; lambda_i,l = phase_moments[l]).
 // And the irradiance on a horizontal plane from the same field, by the clamped-cosine factors
 // A_l = (pi, 2 pi / 3, pi / 4, 0) (Ramamoorthi & Hanrahan 2001) at the up direction.
-// Needs atmosphere_params.glsl, medium.glsl, sh_basis.glsl.
+// Needs atmosphere_params.glsl, medium.glsl, sh_basis.glsl; the LUTs are stored as
+// sh_encoding.glsl says (included here).
+#include "sh_encoding.glsl"
 
 // Local frame at planet-centred point p (radius r) with the sun s at cosine mu_s: z = up, x
 // towards the sun's azimuth (any horizontal axis when the sun is at the zenith or nadir, where the
@@ -19,10 +21,13 @@ vec3 shCoordinates(vec3 p, float r, float mu_s, vec3 d, vec3 s) {
 }
 
 vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
-  vec3 band[4] = vec3[4](vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));
-  for (int k = 0; k < 10; ++k) {
+  // sh_encoding.glsl: layer 0 = ln c_0, layer k = c_k / c_0; B_l = c_0 sum_{k in l} (c_k / c_0) Y_k.
+  const vec3 c0 = shDecodeC0(textureLod(field, vec3(uv, 0.0), 0.0).rgb);
+  vec3 band[4] = vec3[4](vec3(shBasis(0, coord.x, coord.y, coord.z)), vec3(0.0), vec3(0.0), vec3(0.0));
+  for (int k = 1; k < 10; ++k) {
     band[shBand(k)] += textureLod(field, vec3(uv, float(k)), 0.0).rgb * shBasis(k, coord.x, coord.y, coord.z);
   }
+  for (int l = 0; l < 4; ++l) band[l] *= c0;
   vec3 source = vec3(0.0);
   for (int i = 0; i < MAX_COMPONENTS; ++i) {
     if (i < atmosphere.component_count) {
@@ -37,8 +42,9 @@ vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
 }
 
 vec3 shIrradianceUp(sampler2DArray field, vec2 uv) {
-  // Y_k(up) for the m = 0 terms: k = 0, 1, 3 (k = 6 has A_3 = 0).
-  return max(3.14159265358979 * 0.28209479177387814 * textureLod(field, vec3(uv, 0.0), 0.0).rgb +
-             2.0943951023931953 * 0.4886025119029199 * textureLod(field, vec3(uv, 1.0), 0.0).rgb +
-             0.7853981633974483 * 0.6307831305050401 * textureLod(field, vec3(uv, 3.0), 0.0).rgb, vec3(0.0));
+  // Y_k(up) for the m = 0 terms: k = 0, 1, 3 (k = 6 has A_3 = 0); stored as sh_encoding.glsl says.
+  const vec3 c0 = shDecodeC0(textureLod(field, vec3(uv, 0.0), 0.0).rgb);
+  return c0 * max(3.14159265358979 * 0.28209479177387814 +
+                  2.0943951023931953 * 0.4886025119029199 * textureLod(field, vec3(uv, 1.0), 0.0).rgb +
+                  0.7853981633974483 * 0.6307831305050401 * textureLod(field, vec3(uv, 3.0), 0.0).rgb, vec3(0.0));
 }

@@ -71,7 +71,7 @@ const vec3 LIMB_DARKENING_EXPONENT = vec3(-0.023) + 0.292 / vec3(0.680, 0.550, 0
 vec3 skyIrradiance(float h, float mu_s) {
   const vec2 uv = irradianceUvFromHMuS(atmosphere.bottom_radius, atmosphere.top_radius, h, mu_s,
                                        vec2(textureSize(irradiance_lut, 0)));
-  return textureLod(irradiance_lut, uv, 0.0).rgb;
+  return exp(textureLod(irradiance_lut, uv, 0.0).rgb);  // the LUT holds ln E (irradiance_lut.comp)
 }
 
 // Radiance of the sun disc towards d (0 outside the disc), before atmospheric transmittance.
@@ -197,7 +197,7 @@ void main() {
       const float mu_g = dot(normalize(o + D_ground * d), s);
       const float T_cloud = groundCloudTransmittance(d, t_entry + D_ground, s, mu_g);
       if (T_cloud < 1.0) {
-        const vec3 direct = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * mu_g;
+        const vec3 direct = atmosphere.solar_irradiance.rgb * lookupSunIrradiance(R, mu_g);
         radiance = max(radiance - lookupTransmittanceAlong(r0, mu, D_ground, true) * atmosphere.ground_albedo.rgb /
                                       PI * direct * (1.0 - T_cloud), vec3(0.0));
       }
@@ -220,7 +220,7 @@ void main() {
 #else
     const float T_cloud = 1.0;
 #endif
-    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) * T_cloud +
+    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunIrradiance(R, mu_g) * T_cloud +
                    skyIrradiance(0.0, mu_g);
     radiance += transmittance * atmosphere.ground_albedo.rgb / PI * E;
   } else if (draw_sun_disc != 0) {

@@ -51,8 +51,8 @@ void main() {
     const vec3 n = normalize(vec3(0.0, 0.0, r0) + D * d);
     const float mu_g = dot(n, s);
     const vec2 uv = irradianceUvFromHMuS(Rg, atmosphere.top_radius, 0.0, mu_g, vec2(textureSize(irradiance_lut, 0)));
-    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(Rg, mu_g) * max(mu_g, 0.0) +
-                   textureLod(irradiance_lut, uv, 0.0).rgb;
+    const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunIrradiance(Rg, mu_g) +
+                   exp(textureLod(irradiance_lut, uv, 0.0).rgb);  // the LUT holds ln E
     radiance += lookupTransmittanceAlong(r0, mu, D, true) * atmosphere.ground_albedo.rgb / PI * E;
   }
   imageStore(sky_view_lut, texel, vec4(radiance, 1.0));

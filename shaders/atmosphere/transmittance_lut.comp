@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : enable
 // transmittance_lut: T(r, mu) to the top of the atmosphere for rays that do not hit the ground,
 // in Bruneton's (r, mu) mapping (lut_mapping.glsl) with texel centres at the domain ends.
-// RGBA32F: rgb = transmittance at (680, 550, 440) nm, a = unused (1).
+// RGBA32F: rgb = optical depth tau at (680, 550, 440) nm (T = exp(-tau); transmittance_lookup.glsl
+// interpolates tau, which follows grazing rays far better than T), a = unused (1).
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
 #include "atmosphere_params.glsl"
@@ -26,5 +27,5 @@ void main() {
   const float rho = sqrt(max((Rt - Rg) * (Rt + Rg), 0.0)) * unitFromTexelCoord(uv.y, float(size.y));
   const float h = rho * rho / (r + Rg);
   const float d = lutDistanceToTop(Rt, r, mu);
-  imageStore(transmittance_lut, texel, vec4(exp(-opticalDepth(r, h, mu, d, segments)), 1.0));
+  imageStore(transmittance_lut, texel, vec4(opticalDepth(r, h, mu, d, segments), 1.0));
 }

@@ -175,7 +175,7 @@ vec3 cloudSource(vec3 p, float h, vec3 d, vec3 s) {
     const float h_mid = 0.5 * (clouds.layer.x + clouds.layer.y);
     const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, h_mid, mu_s,
                                          vec2(textureSize(cloud_irradiance_lut, 0)));
-    source += 0.5 * textureLod(cloud_irradiance_lut, uv, 0.0).rgb / PI;
+    source += 0.5 * exp(textureLod(cloud_irradiance_lut, uv, 0.0).rgb) / PI;  // the LUT holds ln E
   }
   return source;
 }

@@ -53,6 +53,7 @@ void main() {
   }
 #endif
   const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, h, mu_s, vec2(textureSize(irradiance_lut, 0)));
-  const vec3 sky = textureLod(irradiance_lut, uv, 0.0).rgb * 0.5 * (1.0 + dot(n, up));
+  // The LUT holds ln E (irradiance_lut.comp).
+  const vec3 sky = exp(textureLod(irradiance_lut, uv, 0.0).rgb) * 0.5 * (1.0 + dot(n, up));
   out_radiance = vec4(albedo / PI * (direct + sky), 1.0);
 }

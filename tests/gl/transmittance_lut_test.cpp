@@ -1,5 +1,6 @@
 // transmittance_lut: the GPU LUT against the CPU reference bake at the same texels
-// (lut_mapping.glsl compiled in both). Target: 1e-3 relative wherever T > 1e-4.
+// (lut_mapping.glsl compiled in both). The LUT holds the optical depth tau; T = exp(-tau) is
+// compared. Target: 1e-3 relative wherever T > 1e-4.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,8 +55,10 @@ Comparison compare(const std::string& preset, const TransmittanceLutQuality& q) 
     for (int x = 0; x < q.width; ++x) {
       for (int c = 0; c < 3; ++c) {
         const double want = ref_lut.at(x, y, c);
-        const double got = px[(static_cast<size_t>(y) * q.width + x) * 4 + c];
-        EXPECT_TRUE(std::isfinite(got));
+        // The LUT holds the optical depth (transmittance_lut.comp).
+        const double tau = px[(static_cast<size_t>(y) * q.width + x) * 4 + c];
+        EXPECT_TRUE(std::isfinite(tau) && tau >= 0.0);
+        const double got = std::exp(-tau);
         if (want <= 1e-4) continue;
         out.max_rel = std::max(out.max_rel, std::abs(got - want) / want);
         ++out.compared;

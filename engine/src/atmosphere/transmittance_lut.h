@@ -12,7 +12,9 @@ struct TransmittanceLutQuality {
   bool operator==(const TransmittanceLutQuality&) const = default;
 };
 
-// Needs the atmosphere block bound. Writes `lut`.
-void runTransmittanceLut(gl::ShaderCache& shaders, const TransmittanceLutQuality& q, LutTexture& lut);
+// Needs the atmosphere block bound. Writes `lut`, then from it `sun_lut`: the transmittance to
+// the sun averaged over its disc (shaders/atmosphere/sun_transmittance_lut.comp), at the same size.
+void runTransmittanceLut(gl::ShaderCache& shaders, const TransmittanceLutQuality& q, LutTexture& lut,
+                         LutTexture& sun_lut);
 
 }  // namespace sky

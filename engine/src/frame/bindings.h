@@ -8,4 +8,5 @@ inline constexpr unsigned kUnitTransmittance = 0, kUnitMultipleScattering = 1, k
 inline constexpr unsigned kUnitCloudBase = 10, kUnitCloudDetail = 11, kUnitCloudCurl = 12, kUnitCloudWeather = 13,
                           kUnitCloudLayer = 14, kUnitCloudDistance = 15, kUnitCloudShadowDepth = 16,
                           kUnitCloudShadowRange = 17;
+inline constexpr unsigned kUnitSunTransmittance = 18;
 }  // namespace sky::binding
