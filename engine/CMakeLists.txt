@@ -14,21 +14,19 @@ add_custom_command(
 add_library(sky_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(sky_glad PUBLIC ${GLAD_DIR}/include)
 
-# The scene format (sky/scene.h: types, validation, JSON files) has no GL, so the CPU reference's
-# tools read the same scene files through the same code.
-add_library(sky_scene STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/scene.cpp)
-add_library(sky::scene ALIAS sky_scene)
-target_include_directories(sky_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sky_scene PRIVATE sky_warnings nlohmann_json::nlohmann_json)
+# The shaders are compiled into the library (gl/shader_files.h): an installed engine reads no
+# source tree; RendererOptions::shader_dir or $SKY_SHADER_DIR override them for hot reload.
+file(GLOB_RECURSE SKY_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp)
+sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/engine_shaders.cpp FUNCTION sky::gl::embeddedShaders
+  BASE ${PROJECT_SOURCE_DIR}/shaders FILES ${SKY_SHADER_FILES})
 
 file(GLOB_RECURSE SKY_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER SKY_ENGINE_SOURCES EXCLUDE REGEX "/src/scene/scene\\.cpp$")
-add_library(sky_engine STATIC ${SKY_ENGINE_SOURCES})
+add_library(sky_engine STATIC ${SKY_ENGINE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/engine_shaders.cpp)
 add_library(sky::engine ALIAS sky_engine)
 target_include_directories(sky_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sky_engine
-  PUBLIC sky_scene sky_glad glm::glm
-  PRIVATE sky_warnings sky_ref OpenGL::EGL PkgConfig::OSMESA OpenImageIO::OpenImageIO
+  PUBLIC sky_model sky_glad glm::glm
+  PRIVATE sky_warnings OpenGL::EGL PkgConfig::OSMESA OpenImageIO::OpenImageIO
           nlohmann_json::nlohmann_json)
-target_compile_definitions(sky_engine PRIVATE SKY_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -1,15 +1,30 @@
+# sky::model: the GL-free, solver-free model layer (atmosphere, scene, cloud and quality
+# descriptions with their validation, spectral tables, colour matching, units, and the GLSL files
+# both languages compile). Its data tables and preset atmospheres are compiled in.
+include(model/cmake/embed_files.cmake)
+file(GLOB SKY_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/src/*.cpp)
+file(GLOB SKY_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv ${CMAKE_CURRENT_SOURCE_DIR}/atmospheres/*.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.glsl)
+sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp FUNCTION sky::model::embeddedModelFiles
+  BASE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${SKY_MODEL_FILES})
+add_library(sky_model STATIC ${SKY_MODEL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp)
+add_library(sky::model ALIAS sky_model)
+set_target_properties(sky_model PROPERTIES EXPORT_NAME model OUTPUT_NAME sky_model)
+target_include_directories(sky_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/model/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(sky_model PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE sky_warnings)
+
 # sky::ref: the double-precision CPU reference (media, phase functions, estimators) and the
-# sky-ref tool. No GL.
+# sky-ref tool. Depends on the model, never on the engine.
 file(GLOB SKY_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
 add_library(sky_ref STATIC ${SKY_REF_SOURCES})
 add_library(sky::ref ALIAS sky_ref)
-target_include_directories(sky_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sky_ref PUBLIC Threads::Threads nlohmann_json::nlohmann_json glm::glm
-  PRIVATE sky_warnings OpenImageIO::OpenImageIO)
-# The physical tables ship in the source tree and are installed beside the binaries.
-target_compile_definitions(sky_ref PUBLIC SKY_REF_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SKY_REF_ATMOSPHERE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/atmospheres")
+set_target_properties(sky_ref PROPERTIES EXPORT_NAME ref OUTPUT_NAME sky_ref)
+target_include_directories(sky_ref PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/sky>)
+target_link_libraries(sky_ref PUBLIC sky_model Threads::Threads PRIVATE sky_warnings OpenImageIO::OpenImageIO)
 
 file(GLOB SKY_REF_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 add_executable(sky-ref ${SKY_REF_TOOL_SOURCES})
-target_link_libraries(sky-ref PRIVATE sky_ref sky_scene sky_warnings)
+target_link_libraries(sky-ref PRIVATE sky_ref sky_warnings)

@@ -1,9 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_subdirectory(model)
 add_subdirectory(reference)
 if(SKY_BUILD_GL)
+  add_subdirectory(engine)
   add_subdirectory(support)
   add_subdirectory(gl)
   add_subdirectory(cli)
   add_subdirectory(bench)
 endif()
+
+# The layer rules: include lines of every source and the targets' link libraries.
+add_test(NAME layers.includes_and_links COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+  "-DENGINE_LINKS=$<JOIN:$<$<TARGET_EXISTS:sky_engine>:$<TARGET_PROPERTY:sky_engine,LINK_LIBRARIES>>,|>"
+  "-DMODEL_LINKS=$<JOIN:$<TARGET_PROPERTY:sky_model,LINK_LIBRARIES>,|>"
+  "-DREF_LINKS=$<JOIN:$<TARGET_PROPERTY:sky_ref,LINK_LIBRARIES>,|>"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties(layers.includes_and_links PROPERTIES LABELS "fast;layers")

@@ -160,7 +160,7 @@ struct Renderer::Impl {
 
   Impl(Context& c, const RendererOptions& o)
       : context(c),
-        shaders(o.shader_dir.empty() ? gl::defaultShaderRoot() : o.shader_dir),
+        shaders(o.shader_dir.empty() ? gl::shaderFilesFromEnvironment() : gl::ShaderFiles(o.shader_dir)),
         timers(o.synchronous_timing) {
     cloud_reprojection.setJitter(o.cloud_jitter);
     glNamedBufferStorage(atmosphere_block.id(), sizeof(GpuAtmosphere), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -203,7 +203,7 @@ void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
   Impl& m = *impl_;
   // Plan first, upload after: a refused scene leaves the renderer as it was.
   const std::string key = scene.atmosphere.preset + "|" + scene.atmosphere.file;
-  std::optional<ref::Atmosphere> atm;  // re-read only when the atmosphere changes
+  std::optional<model::Atmosphere> atm;  // re-read only when the atmosphere changes
   if (key != m.loaded_atmosphere) atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
   const Scene previous_scene = m.scene;
   const OutputRequest previous_output = m.output;

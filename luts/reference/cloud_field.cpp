@@ -32,36 +32,12 @@ double floorDiv(std::int64_t a, std::int64_t b) { return std::floor(static_cast<
 
 void validateCloudParams(const CloudParams& p) {
   check("planet_radius_m", p.planet_radius_m, 1e3, 1e9);
-  check("bottom_m", p.bottom_m, 0, 30000);
-  check("top_m", p.top_m, 0, 30000);
-  if (!(p.bottom_m < p.top_m)) {
-    std::ostringstream s;
-    s << "clouds.bottom_m must be below clouds.top_m (got " << p.bottom_m << " >= " << p.top_m << ")";
-    throw std::invalid_argument(s.str());
-  }
-  check("coverage", p.coverage, 0, 1);
-  check("cloud_type", p.cloud_type, 0, 1);
-  check("type_variation", p.type_variation, 0, 1);
-  check("extinction_per_m", p.extinction_per_m, 0, 1);
-  check("albedo", p.albedo, 0, 1);
-  check("weather_period_m", p.weather_period_m, 1000, 1e6);
-  check("base_scale_m", p.base_scale_m, 100, 1e5);
-  check("detail_scale_m", p.detail_scale_m, 10, 1e4);
-  check("detail_strength", p.detail_strength, 0, 0.9);
-  check("curl_distortion_m", p.curl_distortion_m, 0, 1e4);
-  for (double v : p.offset_m) check("offset_m", v, -1e7, 1e7);
-  for (double v : p.wind_mps) check("wind_mps", v, -200, 200);
-  check("time_s", p.time_s, 0, 1e7);
-  check("seed", static_cast<double>(p.seed), 0, 65535);
-  check("g_forward", p.g_forward, -0.9999, 0.9999);
-  check("g_back", p.g_back, -0.9999, 0.9999);
-  check("forward_weight", p.forward_weight, 0, 1);
-  check("droplet_diameter_um", p.droplet_diameter_um, 5, 50);
+  validateClouds(p);
 }
 
 PhaseFunction cloudPhaseFunction(const CloudParams& p) {
   PhaseFunction f;
-  if (p.droplet_phase) {
+  if (p.phase == CloudPhase::Droplet) {
     f.kind = PhaseFunction::Kind::JendersieDeon;
     f.diameter_um = p.droplet_diameter_um;
   } else {
@@ -96,7 +72,7 @@ CloudField::CloudField(const CloudParams& params, const CloudFieldOptions& optio
   }
   if (options_.volume_sizes.weather % 4 != 0)
     throw std::invalid_argument("CloudFieldOptions.volume_sizes.weather must be a multiple of 4");
-  volumes_ = sharedCloudVolumes(params_.seed, options_.volume_sizes, options_.threads);
+  volumes_ = sharedCloudVolumes(static_cast<std::uint32_t>(params_.seed), options_.volume_sizes, options_.threads);
   base_max_ = volumes_->base.maxValue(0);
   buildWeatherBlocks();
 }

@@ -23,32 +23,21 @@
 #include "atmosphere.h"
 #include "cloud_noise.h"
 #include "phase.h"
+#include "sky/scene.h"
 
 namespace sky::ref {
 
-// Every model field of docs/clouds.md section 7, SI units, plus the planet radius.
-struct CloudParams {
-  double planet_radius_m = 6360e3;       // R_g, the atmosphere's bottom radius
-  double bottom_m = 1500, top_m = 4000;  // layer altitudes above the ground
-  double coverage = 0.5;
-  double cloud_type = 0.8, type_variation = 0.5;
-  double extinction_per_m = 0.04;
-  double albedo = 0.999;
-  double weather_period_m = 40000;
-  double base_scale_m = 6000, detail_scale_m = 600;
-  double detail_strength = 0.3;
-  double curl_distortion_m = 150;
-  double offset_m[2] = {0, 0};
-  double wind_mps[2] = {10, 0};
-  double time_s = 0;
-  std::uint32_t seed = 0;
-  bool droplet_phase = false;  // false: two_lobe_hg
-  double g_forward = 0.8, g_back = -0.3, forward_weight = 0.7;
-  double droplet_diameter_um = 20;
-  bool ambient = true;
+using sky::CloudsDesc;
+
+// The cloud layer as the reference evaluates it: the model's description of docs/clouds.md
+// section 7 (sky::CloudsDesc, whose fields, ranges and validation the model layer owns; the
+// reference ignores `enabled`, `ms_*`, `powder` and `quality`, which are the GPU's
+// approximations) on a planet of radius R_g.
+struct CloudParams : CloudsDesc {
+  double planet_radius_m = 6360e3;  // R_g, the atmosphere's bottom radius
 };
 
-// Throws std::invalid_argument naming the field and its allowed range (section 7's ranges).
+// The model's validation of the fields (sky::validateClouds) and the planet radius in [1e3, 1e9] m.
 void validateCloudParams(const CloudParams& p);
 // The phase function of the droplets: two-lobe HG or Jendersie-d'Eon.
 PhaseFunction cloudPhaseFunction(const CloudParams& p);

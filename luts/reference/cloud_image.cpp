@@ -106,7 +106,7 @@ Vec3 cloudSunDirection(const CloudSun& sun) { return fromAngles(sun.zenith_deg *
 
 Vec3 cloudPixelDirection(const CloudCamera& cam, const CloudSun& sun, int i, int j) {
   const double W = cam.width, H = cam.height;
-  if (cam.equirect) {
+  if (cam.projection == Projection::Equirect) {
     const double phi = sun.azimuth_deg * kDeg + 2 * std::numbers::pi * (i + 0.5) / W;
     const double theta = std::numbers::pi * (j + 0.5) / H;
     return fromAngles(theta, phi);
@@ -233,13 +233,8 @@ CloudImage renderCloudImage(const Atmosphere& atm, const CloudField& field, cons
                             const CloudImageOptions& opt) {
   checkOption("width", cam.width, 1, 8192);
   checkOption("height", cam.height, 1, 8192);
-  checkOption("camera.altitude_m", cam.altitude_m, 0, 1e8);
-  checkOption("camera.pitch_deg", cam.pitch_deg, -90, 90);
-  checkOption("camera.heading_deg", cam.heading_deg, -360, 360);
-  if (!cam.equirect && !(cam.fov_deg > 0 && cam.fov_deg < 179))
-    throw std::invalid_argument("camera.fov_deg must be in (0, 179) (got " + std::to_string(cam.fov_deg) + ")");
-  checkOption("sun.zenith_deg", sun.zenith_deg, 0, 180);
-  checkOption("sun.azimuth_deg", sun.azimuth_deg, -360, 360);
+  validateCamera(cam);
+  validateSun(sun);
   checkOption("spp", opt.spp, 2, 1e7);
   checkOption("step_m", opt.step_m, 1e-3, 1e4);
   checkOption("sun_step_m", opt.sun_step_m, 1e-3, 1e4);

@@ -43,19 +43,15 @@
 
 namespace sky::ref {
 
-struct CloudCamera {
-  double altitude_m = 100;   // above the ground
-  bool equirect = false;     // false: perspective
-  double heading_deg = 30;   // azimuth of the view axis, from +X towards +Y
-  double pitch_deg = 10;     // elevation of the view axis
-  double fov_deg = 70;       // vertical field of view (perspective)
+using sky::CameraDesc;
+using sky::SunDesc;
+
+// The capture camera and sun of the model's scene description (degrees, metres), and the
+// image size.
+struct CloudCamera : CameraDesc {
   int width = 160, height = 90;
 };
-
-struct CloudSun {
-  double zenith_deg = 60;
-  double azimuth_deg = 0;  // from +X towards +Y
-};
+using CloudSun = SunDesc;
 
 // Unit direction of pixel (i, j), j = 0 the top row, through the pixel centre:
 //   perspective: normalize(forward + x right + y up), x = (2 (i + 0.5) / W - 1) tan(fov/2) W/H,

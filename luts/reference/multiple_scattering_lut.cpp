@@ -7,7 +7,7 @@
 
 #include "gauss_legendre.h"
 #include "lut_file.h"
-#include "lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "parallel.h"
 
 namespace sky::ref {
@@ -27,7 +27,7 @@ LutImage bakeMultipleScatteringLut(const ScatteringOrdersSolver& solver, int siz
   const double pi = std::numbers::pi;
   const size_t nw = atm.wavelengths_nm.size(), nk = kShCoefficients;
   const double Rg = atm.bottom_radius_m, Rt = atm.top_radius_m;
-  const lut::vec2 lut_size(size, size);
+  const model::lut::vec2 lut_size(size, size);
   const GaussLegendreRule gc = gaussLegendre(quad.cosines_per_side), gp = gaussLegendre(quad.azimuths);
   const size_t nc = gc.x.size(), np = gp.x.size(), per_texel = 2 * nc * np;
   const size_t texels = static_cast<size_t>(size) * size;
@@ -45,14 +45,14 @@ LutImage bakeMultipleScatteringLut(const ScatteringOrdersSolver& solver, int siz
     return Direction{cos_t, phi, 0.5 * (hi - lo) * gc.w[c] * 0.5 * pi * gp.w[p] * 2.0};
   };
   auto texelHMuS = [&](size_t t) {
-    const lut::vec2 uv((static_cast<double>(t % size) + 0.5) / size, (static_cast<double>(t / size) + 0.5) / size);
-    return lut::multipleScatteringHMuSFromUv(Rg, Rt, uv, lut_size);
+    const model::lut::vec2 uv((static_cast<double>(t % size) + 0.5) / size, (static_cast<double>(t / size) + 0.5) / size);
+    return model::lut::multipleScatteringHMuSFromUv(Rg, Rt, uv, lut_size);
   };
 
   // Every (texel, direction) radiance in one parallel loop, then the projection in a fixed order.
   std::vector<double> L(texels * per_texel * nw);
   parallelFor(texels * per_texel, 0, [&](size_t i) {
-    const lut::vec2 h_mu_s = texelHMuS(i / per_texel);
+    const model::lut::vec2 h_mu_s = texelHMuS(i / per_texel);
     const double h = std::max(h_mu_s.x, 0.0);
     const Direction d = direction(Rg + h, i % per_texel);
     const ViewQuery q{h, std::acos(std::clamp(h_mu_s.y, -1.0, 1.0)), std::acos(std::clamp(d.cos_t, -1.0, 1.0)), d.phi};
@@ -67,7 +67,7 @@ LutImage bakeMultipleScatteringLut(const ScatteringOrdersSolver& solver, int siz
       const double s2 = std::max(1.0 - d.cos_t * d.cos_t, 0.0);
       const double a = std::sqrt(s2) * std::cos(d.phi);
       for (size_t k = 0; k < nk; ++k) {
-        const double y = d.weight * lut::shBasis(static_cast<int>(k), d.cos_t, a, s2);
+        const double y = d.weight * model::lut::shBasis(static_cast<int>(k), d.cos_t, a, s2);
         for (size_t w = 0; w < nw; ++w) img.values[(t * nk + k) * nw + w] += y * L[(t * per_texel + j) * nw + w];
       }
     }

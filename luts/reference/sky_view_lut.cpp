@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "parallel.h"
 
 namespace sky::ref {
@@ -17,12 +17,12 @@ LutImage bakeSkyViewLut(const ScatteringOrdersSolver& solver, int width, int hei
     throw std::invalid_argument("--altitude: the sky-view LUT needs a camera inside the atmosphere, [0, top)");
   const size_t nw = atm.wavelengths_nm.size();
   LutImage img{width, height, static_cast<int>(nw), std::vector<double>(static_cast<size_t>(width) * height * nw)};
-  const lut::vec2 size(width, height);
+  const model::lut::vec2 size(width, height);
   const double r0 = atm.bottom_radius_m + altitude_m;
   parallelFor(static_cast<size_t>(width) * height, 0, [&](size_t i) {
     const int x = static_cast<int>(i % width), y = static_cast<int>(i / width);
-    const lut::vec2 uv((x + 0.5) / width, (y + 0.5) / height);
-    const lut::vec2 theta_phi = lut::skyViewZenithAzimuthFromUv(atm.bottom_radius_m, r0, uv, size);
+    const model::lut::vec2 uv((x + 0.5) / width, (y + 0.5) / height);
+    const model::lut::vec2 theta_phi = model::lut::skyViewZenithAzimuthFromUv(atm.bottom_radius_m, r0, uv, size);
     const ViewQuery q{altitude_m, sun_zenith, std::clamp(theta_phi.x, 0.0, std::numbers::pi), theta_phi.y};
     const Spectrum L = solver.radiance(q).radiance;
     for (size_t w = 0; w < nw; ++w) img.values[i * nw + w] = L[w];

@@ -3,7 +3,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 
 namespace sky::ref::tools {
 

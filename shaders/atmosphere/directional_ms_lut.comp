@@ -19,8 +19,8 @@
 #include "atmosphere_params.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
-#include "lut_mapping.glsl"
-#include "sh_basis.glsl"
+#include "model/lut_mapping.glsl"
+#include "model/sh_basis.glsl"
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 

@@ -13,7 +13,7 @@
 #include "../common/ray_sphere.glsl"
 #include "atmosphere_params.glsl"
 #include "medium.glsl"
-#include "lut_mapping.glsl"
+#include "model/lut_mapping.glsl"
 #include "transmittance_lookup.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -8,7 +8,7 @@
 #include "atmosphere_params.glsl"
 #include "medium.glsl"
 #include "optical_depth.glsl"
-#include "lut_mapping.glsl"
+#include "model/lut_mapping.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, rgba32f) uniform writeonly image2D transmittance_lut;

@@ -7,7 +7,7 @@
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
 #include "../atmosphere/atmosphere_params.glsl"
-#include "../atmosphere/lut_mapping.glsl"
+#include "model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
 #include "cloud_params.glsl"
 #include "cloud_density.glsl"

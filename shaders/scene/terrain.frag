@@ -13,7 +13,7 @@
 #include "../common/bindings.glsl"
 #include "../common/view.glsl"
 #include "../atmosphere/atmosphere_params.glsl"
-#include "../atmosphere/lut_mapping.glsl"
+#include "model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
 #if TERRAIN_CLOUDS
 #include "../common/ray_sphere.glsl"

@@ -9,7 +9,7 @@
 
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
-#include "reference/phase.h"
+#include "reference/atmosphere.h"
 #include "sky/renderer.h"
 
 namespace sky::test {

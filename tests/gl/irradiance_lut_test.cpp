@@ -21,7 +21,7 @@
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
 #include "lut_reference_cache.h"
-#include "reference/lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "sky/renderer.h"
 
 namespace sky::test {
@@ -70,7 +70,7 @@ TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
         ASSERT_TRUE(std::isfinite(got)) << "texel " << x << "," << y;
         const double e = want.at(x, y, c);
         if (std::getenv("SKY_LUT_TEST_VERBOSE") && c == 1) {
-          const ref::lut::vec2 hm = ref::lut::irradianceHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
+          const model::lut::vec2 hm = model::lut::irradianceHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
                                                                    {(x + 0.5) / w, (y + 0.5) / h}, {w, h});
           std::printf("  texel %d,%d h %.0f m mu_s %+.4f: 550 nm gpu %.5g ref %.5g\n", x, y, hm.x, hm.y, got, e);
         }

@@ -27,7 +27,7 @@
 
 #include <glad/gl.h>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/irradiance_lut.h"
 #include "reference/lut_file.h"
 #include "reference/multiple_scattering_lut.h"

@@ -25,7 +25,7 @@
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
 #include "lut_reference_cache.h"
-#include "reference/lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "sky/renderer.h"
 
 namespace sky::test {
@@ -71,7 +71,7 @@ TEST_F(MultipleScatteringLutTest, DirectionalShMatchesTheReferenceBakeTexelByTex
       for (int c = 0; c < 3; ++c) c0_max = std::max(c0_max, want.at(x, y, c));
   std::vector<double> rel, rel_c0, rel_day;  // rel_day: sun above the horizontal
   double night_abs = 0, worst = -1;
-  ref::lut::vec2 worst_hm(0.0);
+  model::lut::vec2 worst_hm(0.0);
   int worst_c = 0;
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
@@ -93,11 +93,11 @@ TEST_F(MultipleScatteringLutTest, DirectionalShMatchesTheReferenceBakeTexelByTex
         rel.push_back(std::sqrt(err2 / norm2));
         if (rel.back() > worst) {
           worst = rel.back();
-          worst_hm = ref::lut::multipleScatteringHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
+          worst_hm = model::lut::multipleScatteringHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
                                                             {(x + 0.5) / n, (y + 0.5) / n}, {n, n});
           worst_c = c;
         }
-        const double mu_s = ref::lut::multipleScatteringHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
+        const double mu_s = model::lut::multipleScatteringHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
                                                                    {(x + 0.5) / n, (y + 0.5) / n}, {n, n}).y;
         if (mu_s > 0) rel_day.push_back(rel.back());
         rel_c0.push_back(std::abs(px[(static_cast<size_t>(y) * n + x) * 4 + c] - c0) / c0);

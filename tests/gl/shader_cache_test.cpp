@@ -53,7 +53,7 @@ TEST_F(ShaderCacheTest, MissingIncludeNamesFileAndLine) {
   TempShaderDir dir;
   dir.write("f.frag", "#version 450 core\n\n#include \"nowhere.glsl\"\nvoid main() {}\n");
   try {
-    gl::assembleShader(dir.root(), "f.frag", {});
+    gl::assembleShader(gl::ShaderFiles(dir.root()), "f.frag", {});
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("f.frag:3"), std::string::npos) << e.what();

@@ -9,7 +9,7 @@
 #include "atmosphere/transmittance_lut.h"
 #include "sky/renderer.h"
 #include "gl_test_env.h"
-#include "reference/lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "reference/transmittance_lut.h"
 
 namespace sky::test {
@@ -82,22 +82,22 @@ TEST_F(TransmittanceLutTest, MatchesTheReferenceBakeTexelByTexel) {
 
 TEST_F(TransmittanceLutTest, MappingRoundTripsAndHitsTheDomainEnds) {
   const double Rg = 6360e3, Rt = 6420e3;
-  const ref::lut::vec2 size(256, 64);
+  const model::lut::vec2 size(256, 64);
   for (double r : {Rg, Rg + 1.0, 6.39e6, Rt}) {
     const double mu_h = -std::sqrt(std::max(0.0, 1.0 - (Rg / r) * (Rg / r)));
     for (double mu : {mu_h, 0.5 * mu_h, 0.0, 0.3, 1.0}) {
       if (r == Rt && mu >= 0.0) continue;  // at the top every upward ray has d = 0: one texel column
-      const ref::lut::vec2 uv = ref::lut::transmittanceUvFromRMu(Rg, Rt, r, mu, size);
-      const ref::lut::vec2 back = ref::lut::transmittanceRMuFromUv(Rg, Rt, uv, size);
+      const model::lut::vec2 uv = model::lut::transmittanceUvFromRMu(Rg, Rt, r, mu, size);
+      const model::lut::vec2 back = model::lut::transmittanceRMuFromUv(Rg, Rt, uv, size);
       EXPECT_NEAR(back.x, r, 1e-6 * r);
       EXPECT_NEAR(back.y, mu, 1e-6) << "r " << r << " mu " << mu;
     }
   }
   // Texel centres at the domain ends: the ground row and the top row, the horizon column and mu = 1.
-  EXPECT_DOUBLE_EQ(ref::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 1.0, size).y, 0.5 / 64);
-  EXPECT_DOUBLE_EQ(ref::lut::transmittanceUvFromRMu(Rg, Rt, Rt, 1.0, size).y, 1.0 - 0.5 / 64);
-  EXPECT_DOUBLE_EQ(ref::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 1.0, size).x, 0.5 / 256);
-  EXPECT_NEAR(ref::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 0.0, size).x, 1.0 - 0.5 / 256, 1e-12);
+  EXPECT_DOUBLE_EQ(model::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 1.0, size).y, 0.5 / 64);
+  EXPECT_DOUBLE_EQ(model::lut::transmittanceUvFromRMu(Rg, Rt, Rt, 1.0, size).y, 1.0 - 0.5 / 64);
+  EXPECT_DOUBLE_EQ(model::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 1.0, size).x, 0.5 / 256);
+  EXPECT_NEAR(model::lut::transmittanceUvFromRMu(Rg, Rt, Rg, 0.0, size).x, 1.0 - 0.5 / 256, 1e-12);
 }
 
 }  // namespace

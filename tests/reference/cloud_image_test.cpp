@@ -72,7 +72,7 @@ TEST(CloudImage, PixelDirectionsFollowTheGpuCamera) {
   const double cosang = r.x * forward.x + r.y * forward.y + r.z * forward.z;
   EXPECT_NEAR(std::acos(cosang), std::atan(2.0 / 3.0 * std::tan(std::numbers::pi / 6)), 1e-12);
   // Equirect: column i at azimuth sun + 2 pi (i + 0.5) / W, row j at zenith pi (j + 0.5) / H.
-  cam.equirect = true;
+  cam.projection = Projection::Equirect;
   cam.width = 8;
   cam.height = 4;
   const Vec3 e = cloudPixelDirection(cam, sun, 1, 0);

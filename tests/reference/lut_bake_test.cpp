@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/lut_file.h"
 #include "reference/multiple_scattering_lut.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/path_tracer.h"
 #include "reference/scattering_orders.h"
 

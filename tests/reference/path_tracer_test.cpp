@@ -9,7 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/geometry.h"
 #include "reference/single_scattering.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/gauss_legendre.h"
 #include "reference/scattering_orders.h"
 #include "reference/single_scattering.h"

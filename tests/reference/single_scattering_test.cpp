@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/single_scattering.h"
 
 namespace sky::ref {

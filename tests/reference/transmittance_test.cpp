@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/geometry.h"
 #include "reference/medium.h"
 #include "reference/sun_disc.h"

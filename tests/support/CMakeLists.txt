@@ -4,7 +4,7 @@
 add_library(sky_test_reference STATIC reference_cache.cpp reference_queries.cpp cloud_reference_cache.cpp)
 target_include_directories(sky_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sky_test_reference PUBLIC SKY_REFERENCE_CACHE_DIR="${CMAKE_BINARY_DIR}/reference-cache")
-target_link_libraries(sky_test_reference PUBLIC sky_ref sky_scene PRIVATE sky_warnings)
+target_link_libraries(sky_test_reference PUBLIC sky_ref PRIVATE sky_warnings)
 
 # One solver precompute for every query set, and every cloud reference image, before the tests
 # that read them (FIXTURES_REQUIRED reference_cache), instead of one per test process.

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/scattering_orders.h"
 #include "cache_hash.h"
 #include "reference_queries.h"

@@ -6,7 +6,7 @@
 #include "cloud_reference_cache.h"
 #include "cloud_reference_scenes.h"
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference_queries.h"
 
 int main() {

@@ -1,13 +1,11 @@
 #include "atmosphere/atmosphere_params.h"
 
 #include <algorithm>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
-#include "reference/atmosphere_file.h"
-#include "reference/gauss_legendre.h"
-#include "reference/phase.h"
+#include "atmosphere/phase_moments.h"
+#include "sky/model/atmosphere_file.h"
 
 namespace sky {
 namespace {
@@ -23,8 +21,8 @@ void copy3(float dst[4], const std::vector<double>& src, const std::string& what
   dst[3] = 0.0f;
 }
 
-int phaseKind(const ref::PhaseFunction& p, const std::string& where) {
-  using K = ref::PhaseFunction::Kind;
+int phaseKind(const model::PhaseFunction& p, const std::string& where) {
+  using K = model::PhaseFunction::Kind;
   switch (p.kind) {
     case K::Uniform: return kPhaseUniform;
     case K::Rayleigh: return kPhaseRayleigh;
@@ -37,22 +35,9 @@ int phaseKind(const ref::PhaseFunction& p, const std::string& where) {
                               "cornette-shanks and two-lobe-hg");
 }
 
-// lambda_l = 2 pi int_{-1}^{1} p(t) P_l(t) dt by 512-node Gauss-Legendre: the factor by which
-// convolving with the phase scales a spherical harmonic of degree l (Funk-Hecke).
-double phaseLegendreMoment(const ref::PhaseFunction& p, int l) {
-  static const ref::GaussLegendreRule rule = ref::gaussLegendre(512);
-  double sum = 0;
-  for (size_t i = 0; i < rule.x.size(); ++i) {
-    const double t = rule.x[i];
-    const double P = l == 0 ? 1.0 : l == 1 ? t : l == 2 ? 0.5 * (3 * t * t - 1) : 0.5 * (5 * t * t * t - 3 * t);
-    sum += rule.w[i] * ref::evalPhase(p, t) * P;
-  }
-  return 2.0 * std::numbers::pi * sum;
-}
-
 }  // namespace
 
-GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
+GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
   GpuAtmosphere g{};
   if (a.components.size() > 4) {
     throw std::invalid_argument("atmosphere.components: the GPU path holds at most 4 (got " +
@@ -65,7 +50,7 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
   g.sun_angular_radius = static_cast<float>(a.sun_angular_radius_rad);
   g.component_count = static_cast<int>(a.components.size());
   for (size_t i = 0; i < a.components.size(); ++i) {
-    const ref::Component& c = a.components[i];
+    const model::Component& c = a.components[i];
     const std::string where = "atmosphere.components[" + std::to_string(i) + "] (" + c.name + ")";
     GpuMediumComponent& o = g.components[i];
     copy3(o.sigma_s, c.sigma_s, where + ".sigma_s");
@@ -77,8 +62,9 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
     o.phase[1] = static_cast<float>(c.phase.g_back);
     o.phase[2] = static_cast<float>(c.phase.weight);
     o.kind[1] = phaseKind(c.phase, where);
-    for (int l = 0; l < 4; ++l) o.phase_moments[l] = static_cast<float>(phaseLegendreMoment(c.phase, l));
-    using PK = ref::DensityProfile::Kind;
+    const std::array<double, 4> moments = phaseLegendreMoments(c.phase);
+    for (size_t l = 0; l < 4; ++l) o.phase_moments[l] = static_cast<float>(moments[l]);
+    using PK = model::DensityProfile::Kind;
     switch (c.density.kind) {
       case PK::Constant: o.kind[0] = kProfileConstant; break;
       case PK::Exponential:
@@ -107,8 +93,8 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
   }
   // Quadratures split rays where a layer profile has a kink (optical_depth.glsl).
   std::vector<double> kinks;
-  for (const ref::Component& c : a.components) {
-    if (c.density.kind != ref::DensityProfile::Kind::Layers) continue;
+  for (const model::Component& c : a.components) {
+    if (c.density.kind != model::DensityProfile::Kind::Layers) continue;
     kinks.insert(kinks.end(), c.density.layer_altitude_m.begin(), c.density.layer_altitude_m.end());
   }
   std::sort(kinks.begin(), kinks.end());
@@ -119,9 +105,9 @@ GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& a) {
   return g;
 }
 
-ref::Atmosphere loadChannelAtmosphere(const std::string& preset, const std::string& file) {
+model::Atmosphere loadChannelAtmosphere(const std::string& preset, const std::string& file) {
   const std::vector<double> wl(kChannelWavelengthsNm.begin(), kChannelWavelengthsNm.end());
-  return file.empty() ? ref::loadPreset(preset, wl) : ref::loadAtmosphereFile(file, wl);
+  return file.empty() ? model::loadPreset(preset, wl) : model::loadAtmosphereFile(file, wl);
 }
 
 }  // namespace sky

@@ -1,15 +1,16 @@
 #pragma once
 // The GPU atmosphere block (std140; mirrors shaders/atmosphere/atmosphere_params.glsl), filled
-// from the same atmosphere definition the CPU reference reads, sampled at the three channel
-// wavelengths (680, 550, 440 nm).
+// from the model's atmosphere description sampled at the channel wavelengths
+// (sky/model/units.h: 680, 550, 440 nm).
 #include <array>
 #include <string>
 
-#include "reference/atmosphere.h"
+#include "sky/model/atmosphere.h"
+#include "sky/model/units.h"
 
 namespace sky {
 
-inline constexpr std::array<double, 3> kChannelWavelengthsNm{680.0, 550.0, 440.0};
+using model::kChannelWavelengthsNm;
 
 struct alignas(16) GpuMediumComponent {
   float sigma_s[4];
@@ -38,9 +39,9 @@ static_assert(sizeof(GpuAtmosphere) == 96 + 4 * 128);
 // Throws std::invalid_argument when the atmosphere cannot be represented on the GPU (more than
 // 4 components, a 3D grid profile, more than 4 layer breakpoints, a phase kind the shader lacks),
 // naming the component and field.
-GpuAtmosphere toGpuAtmosphere(const ref::Atmosphere& atmosphere);
+GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& atmosphere);
 
 // The atmosphere of a scene: a preset name or a JSON file, at the channel wavelengths.
-ref::Atmosphere loadChannelAtmosphere(const std::string& preset, const std::string& file);
+model::Atmosphere loadChannelAtmosphere(const std::string& preset, const std::string& file);
 
 }  // namespace sky

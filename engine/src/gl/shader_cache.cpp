@@ -1,6 +1,5 @@
 #include "gl/shader_cache.h"
 
-#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -26,9 +25,9 @@ std::string programLog(GLuint program) {
 }
 
 // Compiles; returns the shader (0 on failure) and the mapped log.
-std::pair<Shader, std::string> tryCompile(const std::string& root, const std::string& file,
+std::pair<Shader, std::string> tryCompile(const ShaderFiles& files, const std::string& file,
                                           GLenum stage, const Defines& defines) {
-  const ShaderSource src = assembleShader(root, file, defines);
+  const ShaderSource src = assembleShader(files, file, defines);
   Shader shader(glCreateShader(stage));
   const char* text = src.text.c_str();
   glShaderSource(shader.id(), 1, &text, nullptr);
@@ -49,7 +48,7 @@ std::string ProgramDesc::key() const {
 }
 
 Shader ShaderCache::compile(GLenum stage, const std::string& file, const Defines& defines) {
-  auto [shader, log] = tryCompile(root_, file, stage, defines);
+  auto [shader, log] = tryCompile(files_, file, stage, defines);
   if (!shader) throw std::runtime_error("shader compile failed: " + file + "\n" + log);
   return std::move(shader);
 }
@@ -83,14 +82,9 @@ GLuint ShaderCache::program(const ProgramDesc& desc) {
   return id;
 }
 
-std::string compileStageLog(const std::string& root, const std::string& file, GLenum stage,
+std::string compileStageLog(const ShaderFiles& files, const std::string& file, GLenum stage,
                             const Defines& defines) {
-  return tryCompile(root, file, stage, defines).second;
-}
-
-std::string defaultShaderRoot() {
-  if (const char* env = std::getenv("SKY_SHADER_DIR"); env && *env) return env;
-  return SKY_SHADER_DIR;
+  return tryCompile(files, file, stage, defines).second;
 }
 
 }  // namespace sky::gl

@@ -18,23 +18,22 @@ struct ProgramDesc {
 
 class ShaderCache {
  public:
-  explicit ShaderCache(std::string root) : root_(std::move(root)) {}
+  explicit ShaderCache(ShaderFiles files) : files_(std::move(files)) {}
+  // A folder that overrides the compiled-in files (tests with shaders of their own).
+  explicit ShaderCache(const std::string& override_dir) : files_(override_dir) {}
   GLuint program(const ProgramDesc& desc);
-  const std::string& root() const { return root_; }
+  const ShaderFiles& files() const { return files_; }
   size_t size() const { return programs_.size(); }
 
  private:
   Shader compile(GLenum stage, const std::string& file, const Defines& defines);
-  std::string root_;
+  ShaderFiles files_;
   std::map<std::string, Program> programs_;
 };
 
 // Compiles one stage on the current context and returns the mapped log ("" when it compiled).
 // Used by the shader lint test.
-std::string compileStageLog(const std::string& root, const std::string& file, GLenum stage,
+std::string compileStageLog(const ShaderFiles& files, const std::string& file, GLenum stage,
                             const Defines& defines);
-
-// The default shader root: $SKY_SHADER_DIR if set, else the source tree's shaders/.
-std::string defaultShaderRoot();
 
 }  // namespace sky::gl

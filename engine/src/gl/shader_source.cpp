@@ -1,7 +1,6 @@
 #include "gl/shader_source.h"
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -12,16 +11,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read shader file " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct Assembler {
-  fs::path root;
+  const ShaderFiles& files;
   ShaderSource out;
   std::set<std::string> included;
 
@@ -35,7 +26,9 @@ struct Assembler {
   void append(const std::string& rel, bool top, const Defines& defines) {
     if (!included.insert(rel).second) return;  // include-once semantics
     const int id = fileId(rel);
-    std::istringstream in(readFile(root / rel));
+    const std::optional<std::string> text = files.read(rel);
+    if (!text) throw std::runtime_error("cannot read shader file " + rel);
+    std::istringstream in(*text);
     std::string line;
     int n = 0;
     bool version_seen = !top;
@@ -65,8 +58,10 @@ struct Assembler {
         const std::string name(t.substr(a + 1, b - a - 1));
         const fs::path beside = fs::path(rel).parent_path() / name;
         std::string target;
-        if (fs::exists(root / beside)) target = beside.lexically_normal().generic_string();
-        else if (fs::exists(root / name)) target = fs::path(name).lexically_normal().generic_string();
+        const std::string beside_rel = beside.lexically_normal().generic_string();
+        const std::string root_rel = fs::path(name).lexically_normal().generic_string();
+        if (files.read(beside_rel)) target = beside_rel;
+        else if (files.read(root_rel)) target = root_rel;
         else throw std::runtime_error(rel + ":" + std::to_string(n) + ": cannot find include \"" + name + "\"");
         append(target, false, defines);
         out.text += "#line " + std::to_string(n + 1) + " " + std::to_string(id) + "\n";
@@ -81,8 +76,8 @@ struct Assembler {
 
 }  // namespace
 
-ShaderSource assembleShader(const std::string& root, const std::string& file, const Defines& defines) {
-  Assembler a{fs::path(root), {}, {}};
+ShaderSource assembleShader(const ShaderFiles& files, const std::string& file, const Defines& defines) {
+  Assembler a{files, {}, {}};
   a.append(file, true, defines);
   return a.out;
 }

@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "reference/color.h"
+#include "sky/model/color.h"
 
 namespace sky {
 namespace {
@@ -32,7 +32,7 @@ SpectralToSrgb channelSpectralToSrgb() {
   for (int c = 0; c < 3; ++c) {
     std::vector<double> basis(wl.size());
     for (size_t i = 0; i < wl.size(); ++i) basis[i] = channelWeight(c, wl[i]);
-    const std::array<double, 3> rgb = ref::xyzToLinearSrgb(ref::spectralRadianceToXyz(wl, basis));
+    const std::array<double, 3> rgb = model::xyzToLinearSrgb(model::spectralRadianceToXyz(wl, basis));
     for (int r = 0; r < 3; ++r) out.m[r][c] = rgb[static_cast<size_t>(r)];
   }
   return out;

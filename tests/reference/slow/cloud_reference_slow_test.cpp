@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "../cloud_test_util.h"
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/cloud_image.h"
 
 namespace sky::ref {

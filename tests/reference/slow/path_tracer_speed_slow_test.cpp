@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/path_tracer.h"
 
 namespace sky::ref {

@@ -1,12 +1,12 @@
 #pragma once
-// The physical tables in luts/data, parsed once and kept with their source lines, and linear
+// The physical tables in luts/data (sky/model/resources.h), parsed once and kept with their source lines, and linear
 // interpolation of a tabulated spectrum onto any wavelength list. A wavelength outside a table's
 // range is an error (std::invalid_argument naming the field and the allowed range), never a
 // silent extrapolation.
 #include <string>
 #include <vector>
 
-namespace sky::ref {
+namespace sky::model {
 
 // One tabulated function of wavelength: values[i] at wavelengths_nm[i] (strictly increasing).
 struct SampledSpectrum {
@@ -14,9 +14,6 @@ struct SampledSpectrum {
   std::string column;  // e.g. "ozone_cross_section_m2"
   std::vector<double> wavelengths_nm, values;
 };
-
-// The directory holding the tables: $SKY_REF_DATA_DIR if set, else the build-time source path.
-std::string dataDirectory();
 
 // Parsed tables (cached, thread-safe). Table and column names:
 //   bruneton2017:   solar_irradiance_W_m2_nm, ozone_cross_section_m2, rayleigh_sca_sea_level_per_m,
@@ -42,4 +39,4 @@ std::vector<double> interpolateSpectrum(const SampledSpectrum& s,
 // Plain linear interpolation of (x, y) at one point, x strictly increasing, xq inside [x0, xn].
 double interpolateLinear(const std::vector<double>& x, const std::vector<double>& y, double xq);
 
-}  // namespace sky::ref
+}  // namespace sky::model

@@ -1,14 +1,14 @@
-#include "spectral_tables.h"
+#include "sky/model/spectral_tables.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 
-namespace sky::ref {
+#include "sky/model/resources.h"
+
+namespace sky::model {
 namespace {
 
 struct Table {
@@ -34,12 +34,7 @@ double parseNumber(const std::string& s, const std::string& where) {
   }
 }
 
-std::ifstream openTable(const std::string& file) {
-  const std::string path = dataDirectory() + "/" + file;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open data table " + path);
-  return in;
-}
+std::istringstream openTable(const std::string& file) { return std::istringstream(readDataTable(file)); }
 
 void appendSource(std::string& source, const std::string& line) {
   if (!source.empty()) source += '\n';
@@ -48,7 +43,7 @@ void appendSource(std::string& source, const std::string& line) {
 
 // CSV with '#' source lines, one header line "lambda_nm,col1,...", then rows.
 Table parseCsvTable(const std::string& name, const std::string& file) {
-  std::ifstream in = openTable(file);
+  std::istringstream in = openTable(file);
   Table t;
   std::string line;
   std::vector<std::string> header;
@@ -83,7 +78,7 @@ Table parseCsvTable(const std::string& name, const std::string& file) {
 
 // ASTM G-173: '#' lines, then whitespace-separated wavelength, ETR, global tilt, direct.
 Table parseAstm(const std::string& file) {
-  std::ifstream in = openTable(file);
+  std::istringstream in = openTable(file);
   Table t;
   const char* names[] = {"etr", "global_tilt", "direct_circumsolar"};
   for (const char* n : names) t.columns[n] = SampledSpectrum{"astm_g173", n, {}, {}};
@@ -108,7 +103,7 @@ Table parseAstm(const std::string& file) {
 // clear-sky-models inputs: '#' lines and "name = v0 v1 ..." rows, each on its own uniform grid
 // (stated in the file's comments and in clear-sky-models' spectrum.h / atmosphere.cc).
 Table parseClearSky(const std::string& file) {
-  std::ifstream in = openTable(file);
+  std::istringstream in = openTable(file);
   Table t;
   std::string line;
   while (std::getline(in, line)) {
@@ -159,11 +154,6 @@ const Table& table(const std::string& name) {
 }
 
 }  // namespace
-
-std::string dataDirectory() {
-  if (const char* env = std::getenv("SKY_REF_DATA_DIR")) return env;
-  return SKY_REF_DATA_DIR;
-}
 
 const SampledSpectrum& tabulatedSpectrum(const std::string& table_name, const std::string& column) {
   const Table& t = table(table_name);
@@ -224,4 +214,4 @@ std::vector<double> interpolateSpectrum(const SampledSpectrum& s,
   return out;
 }
 
-}  // namespace sky::ref
+}  // namespace sky::model

@@ -1,6 +1,6 @@
 // LUT parameterizations, written once: compiled as GLSL (float) by the GPU passes and their
 // lookups, and as C++ (double) by the CPU reference bake and the tests through
-// luts/reference/lut_mapping.h, which defines Number = double and vec2/vec3 = glm::dvec2/dvec3.
+// luts/model/include/sky/model/lut_mapping.h, which defines Number = double and vec2/vec3 = glm::dvec2/dvec3.
 // Only constructs valid in both languages: no in/out qualifiers, no swizzle assignment, no
 // implicit int -> float conversions, every literal a floating literal.
 #ifndef LUT_FN

@@ -1,6 +1,9 @@
 #pragma once
-// What to render, in scene-file terms (degrees, metres). Validated before planning: a bad field
-// throws std::invalid_argument naming the field and its allowed range.
+// What to render, in scene-file terms (degrees, metres): the model layer's scene, cloud and
+// quality descriptions. Each field's JSON key, allowed range and meaning are written once, in
+// the field tables of luts/model/src/scene.cpp, which drive validateScene, its messages and the
+// JSON reader; the defaults are the member initialisers below. A bad field throws
+// std::invalid_argument naming the field's path and its allowed range.
 #include <string>
 
 namespace sky {
@@ -22,7 +25,7 @@ struct CameraDesc {
   Projection projection = Projection::Perspective;
   double heading_deg = 30.0;  // azimuth the camera looks towards, same frame as the sun
   double pitch_deg = 10.0;    // elevation of the view axis above the horizon, [-90, 90]
-  double fov_deg = 70.0;      // vertical field of view, (0, 179)
+  double fov_deg = 70.0;      // vertical field of view, [1, 179]
 };
 
 // Quality knobs of the brute-force single-scattering march.
@@ -161,11 +164,20 @@ struct Scene {
 };
 
 void validateScene(const Scene& scene);
+// One section's fields alone (the reference takes them without a scene).
+void validateClouds(const CloudsDesc& clouds);
+void validateCamera(const CameraDesc& camera);
+void validateSun(const SunDesc& sun);
 // The checks that need the atmosphere: clouds.top_m below its top (altitude of the top above
 // the ground, m). validateScene cannot make them; the renderer and sky-ref call this too.
 void validateSceneAgainstAtmosphere(const Scene& scene, double atmosphere_top_altitude_m);
 // Reads a JSON scene file; missing fields keep their defaults, unknown fields are an error.
+// A relative atmosphere.file is taken relative to the scene file.
 Scene loadSceneFile(const std::string& path);
+// The same from JSON text; `origin` names it in messages.
+Scene sceneFromJson(const std::string& text, const std::string& origin);
+// Every field of the scene (defaults included) as JSON that sceneFromJson reads back unchanged.
+std::string sceneToJson(const Scene& scene);
 std::string projectionName(Projection p);
 std::string skyMethodName(SkyMethod m);
 SkyMethod parseSkyMethod(const std::string& name);  // lut|per_pixel|brute_force

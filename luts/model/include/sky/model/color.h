@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-namespace sky::ref {
+namespace sky::model {
 
 struct Xyz {
   double x = 0, y = 0, z = 0;  // X, Y, Z with the 683 lm/W factor included (Y = luminance)
@@ -18,4 +18,4 @@ double luminance(const std::vector<double>& wavelengths_nm, const std::vector<do
 // IEC 61966-2-1 sRGB primaries, D65 white, linear (no transfer curve).
 std::array<double, 3> xyzToLinearSrgb(const Xyz& xyz);
 
-}  // namespace sky::ref
+}  // namespace sky::model

@@ -8,12 +8,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "reference/atmosphere_file.h"
-#include "reference/color.h"
-#include "reference/medium.h"
-#include "reference/spectral_tables.h"
+#include "sky/model/atmosphere_file.h"
+#include "sky/model/color.h"
+#include "sky/model/spectral_tables.h"
 
-namespace sky::ref {
+namespace sky::model {
 namespace {
 
 const std::vector<double> kRgb = {680, 550, 440};
@@ -53,12 +52,10 @@ TEST(AtmospherePresets, EarthMatchesDesignAt680_550_440) {
   EXPECT_EQ(m.phase.kind, PhaseFunction::Kind::CornetteShanks);
   EXPECT_EQ(m.phase.g, 0.8);
   EXPECT_EQ(r.phase.kind, PhaseFunction::Kind::Rayleigh);
-  // Ozone tent: 0 below 10 km, peak 1 at 25 km, 0 at 40 km.
-  EXPECT_EQ(densityAtAltitude(o.density, 5e3), 0.0);
-  EXPECT_DOUBLE_EQ(densityAtAltitude(o.density, 25e3), 1.0);
-  EXPECT_DOUBLE_EQ(densityAtAltitude(o.density, 17.5e3), 0.5);
-  EXPECT_DOUBLE_EQ(densityAtAltitude(o.density, 32.5e3), 0.5);
-  EXPECT_EQ(densityAtAltitude(o.density, 45e3), 0.0);
+  // Ozone tent: 0 below 10 km, peak 1 at 25 km, 0 at 40 km (evaluated: tests/reference/medium_test.cpp).
+  EXPECT_EQ(o.density.kind, DensityProfile::Kind::Layers);
+  EXPECT_EQ(o.density.layer_altitude_m, (std::vector<double>{10e3, 25e3, 40e3}));
+  EXPECT_EQ(o.density.layer_density, (std::vector<double>{0, 1, 0}));
 }
 
 TEST(AtmospherePresets, EarthOzoneEqualsTheTablesPeakColumn) {
@@ -96,8 +93,7 @@ TEST(AtmospherePresets, OtherPresetsLoadAndStateTheirSource) {
     SCOPED_TRACE(name);
     const Atmosphere a = loadPreset(name, kRgb);
     EXPECT_FALSE(a.components.empty());
-    std::ifstream in(atmosphereDirectory() + "/" + name + ".json");
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(readPresetText(name));
     EXPECT_TRUE(j.contains("source"));
     EXPECT_GT(j["source"].get<std::string>().size(), 40u);
   }
@@ -238,20 +234,5 @@ TEST(AtmosphereFile, ErrorsNameTheFieldAndRange) {
   }
 }
 
-TEST(AtmosphereFile, GridDensityTrilinearAtTexelCentres) {
-  auto j = minimal();
-  j["components"][0]["density"] = nlohmann::json::parse(R"({ "type": "grid", "nx": 2, "ny": 1, "nz": 1,
-      "lo_m": [0, -10, 1000], "hi_m": [100, 10, 2000], "values": [1, 3] })");
-  const Atmosphere a = atmosphereFromJson(j, {550});
-  // Texel centres at x = 25 (1) and 75 (3); linear between, clamped outside them, 0 off the box.
-  EXPECT_DOUBLE_EQ(componentDensity(a, 0, {50, 0, 1500}), 2.0);
-  EXPECT_DOUBLE_EQ(componentDensity(a, 0, {10, 0, 1500}), 1.0);
-  EXPECT_DOUBLE_EQ(componentDensity(a, 0, {90, 0, 1500}), 3.0);
-  EXPECT_EQ(componentDensity(a, 0, {150, 0, 1500}), 0.0);
-  EXPECT_DOUBLE_EQ(sigmaS(a, {50, 0, 1500})[0], 2e-3);
-  EXPECT_DOUBLE_EQ(sigmaT(a, {50, 0, 1500})[0], 2.2e-3);
-  EXPECT_FALSE(isSphericallySymmetric(a));
-}
-
 }  // namespace
-}  // namespace sky::ref
+}  // namespace sky::model

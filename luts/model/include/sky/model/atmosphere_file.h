@@ -28,12 +28,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atmosphere.h"
+#include "sky/model/atmosphere.h"
+#include "sky/model/resources.h"
 
-namespace sky::ref {
+namespace sky::model {
 
-// Loads luts/atmospheres/<name>.json ("earth", "clear-sky-2016", "hazy-earth", "mars") sampled at
-// the given wavelengths (nm). The GL engine calls loadPreset("earth", {680, 550, 440}).
+// Loads the preset <name> (luts/atmospheres/<name>.json, compiled in: sky/model/resources.h;
+// "earth", "clear-sky-2016", "hazy-earth", "mars") sampled at the given wavelengths (nm).
 Atmosphere loadPreset(const std::string& name, const std::vector<double>& wavelengths_nm);
 Atmosphere loadAtmosphereFile(const std::string& path, const std::vector<double>& wavelengths_nm);
 Atmosphere atmosphereFromJson(const nlohmann::json& j, const std::vector<double>& wavelengths_nm);
@@ -41,12 +42,9 @@ Atmosphere atmosphereFromJson(const nlohmann::json& j, const std::vector<double>
 // atmosphereFromJson(atmosphereToJson(a), a.wavelengths_nm) reproduces `a`.
 nlohmann::json atmosphereToJson(const Atmosphere& a);
 
-std::vector<std::string> presetNames();
-// $SKY_REF_ATMOSPHERE_DIR if set, else luts/atmospheres in the source tree.
-std::string atmosphereDirectory();
 
 // Throws std::invalid_argument naming the field and its allowed range.
 void validateAtmosphere(const Atmosphere& a);
 void validateWavelengths(const std::vector<double>& wavelengths_nm);
 
-}  // namespace sky::ref
+}  // namespace sky::model

@@ -1,10 +1,10 @@
-#include "color.h"
+#include "sky/model/color.h"
 
 #include <stdexcept>
 
-#include "spectral_tables.h"
+#include "sky/model/spectral_tables.h"
 
-namespace sky::ref {
+namespace sky::model {
 
 namespace {
 constexpr double kMaxLuminousEfficacy = 683.0;  // lm W^-1 at 555 nm
@@ -43,4 +43,4 @@ std::array<double, 3> xyzToLinearSrgb(const Xyz& c) {
           0.0556434 * c.x - 0.2040259 * c.y + 1.0572252 * c.z};
 }
 
-}  // namespace sky::ref
+}  // namespace sky::model

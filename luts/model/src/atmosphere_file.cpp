@@ -1,4 +1,4 @@
-#include "atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectral_tables.h"
+#include "sky/model/resources.h"
+#include "sky/model/spectral_tables.h"
 
-namespace sky::ref {
+namespace sky::model {
 
 using nlohmann::json;
 
@@ -332,28 +333,14 @@ Atmosphere loadAtmosphereFile(const std::string& path, const std::vector<double>
   return atmosphereFromJson(j, wl);
 }
 
-std::string atmosphereDirectory() {
-  if (const char* env = std::getenv("SKY_REF_ATMOSPHERE_DIR")) return env;
-  return SKY_REF_ATMOSPHERE_DIR;
-}
-
-std::vector<std::string> presetNames() {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(atmosphereDirectory(), ec))
-    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 Atmosphere loadPreset(const std::string& name, const std::vector<double>& wl) {
-  const auto names = presetNames();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string allowed;
-    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("--preset: unknown preset '" + name + "' (allowed: " + allowed + ")");
+  std::string text;
+  try {
+    text = readPresetText(name);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--preset: ") + e.what());
   }
-  return loadAtmosphereFile(atmosphereDirectory() + "/" + name + ".json", wl);
+  return atmosphereFromJson(json::parse(text), wl);
 }
 
-}  // namespace sky::ref
+}  // namespace sky::model

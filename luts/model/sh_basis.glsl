@@ -5,7 +5,7 @@
 // in the local frame z = up, x = towards the sun's azimuth. Written from x = cos theta,
 // a = sin theta cos phi and s2 = sin^2 theta, so no division by sin theta is needed:
 //   sin^2 cos 2phi = 2 a^2 - s2,  sin^3 cos 3phi = 4 a^3 - 3 a s2.
-// Shared by GLSL and C++ (luts/reference/lut_mapping.h includes it after lut_mapping.glsl).
+// Shared by GLSL and C++ (luts/model/include/sky/model/lut_mapping.h includes it after lut_mapping.glsl).
 // Order k: (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0) (3,1) (3,2) (3,3); band l(k) = SH_BAND[k].
 #ifndef LUT_FN
 #define LUT_FN

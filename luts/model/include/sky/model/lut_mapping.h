@@ -1,13 +1,13 @@
 #pragma once
-// The LUT parameterizations of shaders/atmosphere/lut_mapping.glsl (and the SH basis of
-// sh_basis.glsl) compiled as C++ in double, so
+// The LUT parameterizations of luts/model/lut_mapping.glsl (and the SH basis of
+// luts/model/sh_basis.glsl) compiled as C++ in double, so
 // the CPU bakes and the tests address exactly the texels the GPU passes write.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/glm.hpp>
 
-namespace sky::ref::lut {
+namespace sky::model::lut {
 
 using Number = double;
 using vec2 = glm::dvec2;
@@ -18,8 +18,8 @@ using std::max;
 using std::sqrt;
 
 #define LUT_FN inline
-#include "../../shaders/atmosphere/lut_mapping.glsl"
-#include "../../shaders/atmosphere/sh_basis.glsl"
+#include "../../../lut_mapping.glsl"
+#include "../../../sh_basis.glsl"
 #undef LUT_FN
 
-}  // namespace sky::ref::lut
+}  // namespace sky::model::lut

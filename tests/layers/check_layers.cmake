@@ -1,0 +1,61 @@
+# The layer rules (docs/architecture.md): the model includes neither the engine nor the
+# reference; the engine never includes the reference; the reference and its tool never include
+# the engine; and neither the engine nor the model links sky_ref, nor the reference sky_engine.
+# Run by ctest as: cmake -DROOT=<source> -DENGINE_LINKS=.. -DMODEL_LINKS=.. -DREF_LINKS=.. -P
+cmake_minimum_required(VERSION 3.25)
+set(failures "")
+
+# Engine headers: the public ones (sky/<name>.h under engine/include) and the private folders.
+file(GLOB engine_public RELATIVE ${ROOT}/engine/include/sky ${ROOT}/engine/include/sky/*.h)
+file(GLOB engine_dirs RELATIVE ${ROOT}/engine/src ${ROOT}/engine/src/*)
+set(engine_patterns "")
+foreach(h ${engine_public})
+  list(APPEND engine_patterns "sky/${h}")
+endforeach()
+foreach(d ${engine_dirs})
+  if(IS_DIRECTORY ${ROOT}/engine/src/${d})
+    list(APPEND engine_patterns "${d}/")
+  endif()
+endforeach()
+
+function(scan dir forbidden_regex what)
+  file(GLOB_RECURSE files ${ROOT}/${dir}/*.h ${ROOT}/${dir}/*.cpp ${ROOT}/${dir}/*.glsl)
+  foreach(f ${files})
+    file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+    foreach(line ${lines})
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*" "\\1" inc "${line}")
+      if(inc MATCHES "${forbidden_regex}")
+        file(RELATIVE_PATH rel ${ROOT} ${f})
+        set(failures "${failures}\n  ${rel} includes \"${inc}\" (${what})" PARENT_SCOPE)
+        set(failures "${failures}\n  ${rel} includes \"${inc}\" (${what})")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
+list(JOIN engine_patterns "|" engine_alt)
+string(REPLACE "." "\\." engine_alt "${engine_alt}")
+set(engine_regex "^(\\.\\./)*(${engine_alt})")
+set(reference_regex "^(\\.\\./)*(reference/|luts/reference)")
+
+scan(engine "${reference_regex}" "the engine must not use the reference")
+scan(luts/reference "${engine_regex}" "the reference must not use the engine")
+scan(luts/tools "${engine_regex}" "sky-ref must not use the engine")
+scan(luts/model "${engine_regex}|${reference_regex}" "the model must use neither the engine nor the reference")
+
+foreach(pair "ENGINE_LINKS;sky_ref" "MODEL_LINKS;sky_ref" "MODEL_LINKS;sky_engine" "REF_LINKS;sky_engine")
+  list(GET pair 0 var)
+  list(GET pair 1 target)
+  string(REPLACE "|" ";" links "${${var}}")
+  foreach(l ${links})
+    if(l STREQUAL target OR l STREQUAL "sky::${target}")
+      set(failures "${failures}\n  ${var} contains ${target}")
+    endif()
+  endforeach()
+endforeach()
+
+if(failures)
+  message(FATAL_ERROR "layer rules broken:${failures}")
+endif()
+list(LENGTH engine_patterns n)
+message(STATUS "layers ok: model, engine, reference and sky-ref sources and links checked (${n} engine header patterns)")
