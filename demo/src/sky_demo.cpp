@@ -1,9 +1,13 @@
-// sky-demo: the interactive window. GLFW gives a 4.5 core context that the engine wraps as a
-// host context; Dear ImGui shows the scene controls and the per-pass times.
-// Camera: right mouse drag looks around, W/S fly forward/back along the heading (the clouds move
-// past: the world is re-centred under the camera, so flying shifts clouds.offset_m), A/D turn,
-// Q/E down/up (speed grows with altitude), PageUp/PageDown multiply the altitude. Arrows move the sun. F12 writes a
-// screenshot (the physical EXR, the tone-mapped PNG, and the window with its UI), Esc quits.
+// sky-demo: the interactive window, a host of the engine's public API like any other. GLFW gives
+// a 4.5 core context that the engine wraps as a host context; the content (atmosphere, sky,
+// clouds, sun, exposure) is set through the renderer's setters, which do nothing when nothing
+// changed, and each frame renders the demo's own camera as a View: its position in the world
+// frame (with a floating origin re-centred every 10 km), its view matrix and a reversed-Z
+// infinite projection. Dear ImGui shows the controls and the per-pass GPU times.
+// Camera: right mouse drag looks around, W/S fly forward/back along the heading through the
+// cloud field, A/D turn, Q/E down/up (speed grows with altitude), PageUp/PageDown multiply the
+// altitude. Arrows move the sun. F12 writes a screenshot (the physical EXR, the tone-mapped PNG,
+// and the window with its UI), Esc quits.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -16,6 +20,8 @@
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "cli_args.h"
 #include "sky/context.h"
@@ -47,7 +53,7 @@ struct Ui {
   int preset = 0, quality = 1, method = 0, model = 0;
   bool sun_disc = true;
   bool auto_ev = true;
-  // Clouds: the flight position (cloud-field metres) and whether time runs.
+  // The camera's horizontal position in the world frame (m), and whether the clouds' time runs.
   double fly_x = 0, fly_y = 0;
   bool animate_clouds = true;
   int cloud_pass = 0;
@@ -127,13 +133,12 @@ void screenshot(const sky::Renderer& r, const std::string& prefix, int w, int h)
 }
 
 void moveCamera(GLFWwindow* window, Ui& ui, float dt) {
-  // Horizontal motion only changes the view (the planet is uniform), vertical motion the altitude.
   const float speed = std::max(10.0f, ui.altitude_m) * dt;
   if (glfwGetKey(window, GLFW_KEY_E) == GLFW_PRESS) ui.altitude_m += speed;
   if (glfwGetKey(window, GLFW_KEY_Q) == GLFW_PRESS) ui.altitude_m -= speed;
   if (glfwGetKey(window, GLFW_KEY_PAGE_UP) == GLFW_PRESS) ui.altitude_m *= 1.05f;
   if (glfwGetKey(window, GLFW_KEY_PAGE_DOWN) == GLFW_PRESS) ui.altitude_m /= 1.05f;
-  // Forward along the heading, in the planet's local frame (azimuth from +X towards +Y).
+  // Forward along the heading (azimuth from +X towards +Y of the world frame).
   const double heading = ui.heading * 3.14159265358979 / 180.0;
   const double forward = (glfwGetKey(window, GLFW_KEY_W) == GLFW_PRESS ? 1.0 : 0.0) -
                          (glfwGetKey(window, GLFW_KEY_S) == GLFW_PRESS ? 1.0 : 0.0);
@@ -147,6 +152,36 @@ void moveCamera(GLFWwindow* window, Ui& ui, float dt) {
   if (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS) ui.sun_zenith += 10.0f * dt;
   ui.altitude_m = std::clamp(ui.altitude_m, 0.0f, 1e8f);
   ui.sun_zenith = std::clamp(ui.sun_zenith, 0.0f, 180.0f);
+}
+
+// The demo's camera as a View: at (x, y) of the world frame and `altitude` above the ground
+// (z from the sphere), looking along heading/pitch with the world's +Z as up (the demo's own
+// convention: its flights stay within a few hundred km), a reversed-Z infinite projection, and a
+// floating origin snapped to 10 km below the camera.
+sky::View cameraView(const Ui& ui, int width, int height) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0, kRg = 6360e3;
+  const double r = kRg + ui.altitude_m;
+  const double z = std::sqrt(std::max(r * r - ui.fly_x * ui.fly_x - ui.fly_y * ui.fly_y, 0.0)) - kRg;
+  const glm::dvec3 camera(ui.fly_x, ui.fly_y, z);
+  const glm::dvec3 origin(std::round(ui.fly_x / 1e4) * 1e4, std::round(ui.fly_y / 1e4) * 1e4, 0.0);
+  const double h = ui.heading * kDeg, p = ui.pitch * kDeg;
+  const glm::dvec3 forward(std::cos(p) * std::cos(h), std::cos(p) * std::sin(h), std::sin(p));
+  const glm::dvec3 eye = camera - origin;
+  sky::View v;
+  v.origin_m = origin;
+  v.view = glm::lookAt(eye, eye + forward, glm::dvec3(0, 0, 1));
+  // Reversed-Z infinite perspective, clip z in [0, w] (ZeroToOne): near 0.5 m maps to 1, infinity to 0.
+  const double f = 1.0 / std::tan(0.5 * ui.fov * kDeg), aspect = static_cast<double>(width) / height, n = 0.5;
+  v.projection = glm::dmat4(0.0);
+  v.projection[0][0] = f / aspect;
+  v.projection[1][1] = f;
+  v.projection[2][3] = -1.0;
+  v.projection[3][2] = n;
+  v.depth = sky::DepthConvention::ZeroToOne;
+  v.reversed_z = true;
+  v.width = width;
+  v.height = height;
+  return v;
 }
 
 int run(int argc, char** argv) {
@@ -177,7 +212,7 @@ int run(int argc, char** argv) {
   int status = 0;
   {
     auto context = sky::createHostContext(glfwProc);
-    sky::Renderer renderer(*context, sky::RendererOptions{"", true});
+    sky::Renderer renderer(*context, sky::RendererOptions{"", sky::PassTiming::Queries});
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
@@ -191,8 +226,6 @@ int run(int argc, char** argv) {
     ui.heading = static_cast<float>(scene.camera.heading_deg);
     ui.pitch = static_cast<float>(scene.camera.pitch_deg);
     ui.fov = static_cast<float>(scene.camera.fov_deg);
-    ui.fly_x = scene.clouds.offset_m[0];
-    ui.fly_y = scene.clouds.offset_m[1];
     ui.cloud_pass = scene.clouds.quality.pass == sky::CloudPass::Compute ? 1 : 0;
     std::vector<sky::PassTime> times;
     double last = glfwGetTime();
@@ -236,34 +269,32 @@ int run(int argc, char** argv) {
       ImGui::Text("%s", context->info().renderer.c_str());
       double total = 0;
       for (const sky::PassTime& t : times) {
-        ImGui::Text("%-24s gpu %7.2f ms  wall %7.2f ms", t.name.c_str(), t.gpu_ms, t.cpu_ms);
-        total += t.cpu_ms;
+        ImGui::Text("%-24s gpu %7.2f ms", std::string(t.name).c_str(), t.gpu_ms);
+        total += t.gpu_ms;
       }
-      ImGui::Text("frame (wall) %.2f ms", total);
+      ImGui::Text("frame (gpu) %.2f ms  (%.0f, %.0f) m", total, ui.fly_x, ui.fly_y);
       ImGui::End();
       ImGui::Render();
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      scene.width = std::max(fb_w, 1);
-      scene.height = std::max(fb_h, 1);
       scene.atmosphere = {kPresets[ui.preset], ""};
       scene.sun.zenith_deg = ui.sun_zenith;
       scene.sun.azimuth_deg = std::remainder(ui.sun_azimuth, 360.0f);
-      scene.camera.altitude_m = ui.altitude_m;
-      scene.camera.heading_deg = std::remainder(ui.heading, 360.0f);
-      scene.camera.pitch_deg = ui.pitch;
-      scene.camera.fov_deg = ui.fov;
       scene.exposure.ev100 = ui.auto_ev ? autoEv100(ui.sun_zenith) : ui.ev100;
       scene.sky.sun_disc = ui.sun_disc;
       scene.sky.method = sky::parseSkyMethod(kMethods[ui.method]);
       scene.sky.multiple_scattering = sky::parseMultipleScattering(kModels[ui.model]);
       scene.sky.quality = sky::atmosphereQualityLevel(kQualities[ui.quality]);
-      scene.clouds.offset_m[0] = std::clamp(ui.fly_x, -1e7, 1e7);
-      scene.clouds.offset_m[1] = std::clamp(ui.fly_y, -1e7, 1e7);
       if (ui.animate_clouds) scene.clouds.time_s = std::fmod(scene.clouds.time_s + dt, 1e7);
-      renderer.setScene(scene, sky::OutputRequest{true});
-      times = renderer.renderFrame();
+      // Content: each setter compares and does nothing when nothing changed.
+      renderer.setAtmosphere(scene.atmosphere);
+      renderer.setSky(scene.sky);
+      renderer.setSun(scene.sun);
+      renderer.setClouds(scene.clouds);
+      renderer.setExposure(scene.exposure);
+      renderer.setOutput(sky::OutputRequest{true});
+      times = renderer.render(cameraView(ui, std::max(fb_w, 1), std::max(fb_h, 1)));
       renderer.blitTonemapped(0, fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       const bool last_frame = max_frames >= 0 && frame + 1 == max_frames;

@@ -12,6 +12,7 @@
 #include "cli_args.h"
 #include "sky/context.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace {
 
@@ -184,11 +185,12 @@ int run(int argc, char** argv) {
   std::map<std::string, std::vector<double>> gpu, cpu;
   std::vector<std::string> order;
   for (int f = 0; f < frames; ++f) {
-    if (args.has("--rebuild-luts")) renderer.invalidateLuts();
+    if (args.has("--rebuild-luts")) sky::testing::invalidateLuts(renderer);  // a benchmark's hook
     for (const sky::PassTime& t : renderer.renderFrame()) {
-      if (f == 0) order.push_back(t.name);
-      gpu[t.name].push_back(t.gpu_ms);
-      cpu[t.name].push_back(t.cpu_ms);
+      const std::string name(t.name);
+      if (f == 0) order.push_back(name);
+      gpu[name].push_back(t.gpu_ms);
+      cpu[name].push_back(t.cpu_ms);
     }
   }
   const sky::ContextInfo& info = context->info();
@@ -196,7 +198,7 @@ int run(int argc, char** argv) {
               info.backend.c_str(), info.renderer.c_str(), info.version.c_str(), scene.width, scene.height,
               frames, first_frame_ms);
   std::printf("  warm-up frame (compiles shaders, builds the LUTs it needs):\n");
-  for (const sky::PassTime& t : warmup) std::printf("    pass %-24s wall %9.3f ms\n", t.name.c_str(), t.cpu_ms);
+  for (const sky::PassTime& t : warmup) std::printf("    pass %-24s wall %9.3f ms\n", std::string(t.name).c_str(), t.cpu_ms);
   std::printf("  steady frames:\n");
   nlohmann::json passes = nlohmann::json::array();
   for (const std::string& name : order) {
@@ -221,7 +223,7 @@ int run(int argc, char** argv) {
         {"warmup_frame_wall_ms", first_frame_ms},
         {"warmup_passes", [&] {
            nlohmann::json w = nlohmann::json::array();
-           for (const sky::PassTime& t : warmup) w.push_back({{"name", t.name}, {"wall_ms", t.cpu_ms}});
+           for (const sky::PassTime& t : warmup) w.push_back({{"name", std::string(t.name)}, {"wall_ms", t.cpu_ms}});
            return w;
          }()},
         {"method", sky::skyMethodName(scene.sky.method)},

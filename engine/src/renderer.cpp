@@ -1,180 +1,21 @@
 #include "sky/renderer.h"
 
-#include <cstdio>
-#include <optional>
 #include <stdexcept>
 
-#include "atmosphere/aerial_perspective_lut.h"
 #include "atmosphere/atmosphere_params.h"
-#include "atmosphere/brute_force_sky.h"
-#include "atmosphere/irradiance_lut.h"
-#include "atmosphere/lut_texture.h"
-#include "atmosphere/multiple_scattering_lut.h"
-#include "atmosphere/sky_pass.h"
-#include "atmosphere/sky_view_lut.h"
-#include "atmosphere/transmittance_lut.h"
-#include "clouds/cloud_march.h"
-#include "clouds/cloud_noise.h"
 #include "clouds/cloud_params.h"
-#include "clouds/cloud_reprojection.h"
-#include "clouds/cloud_shadow_map.h"
-#include "frame/bindings.h"
 #include "frame/pass_context.h"
-#include "frame/render_targets.h"
+#include "frame/pass_table.h"
+#include "frame/readback.h"
 #include "frame/view_params.h"
+#include "gl/gl_state.h"
 #include "gl/gpu_timer.h"
-#include "gl/shader_cache.h"
-#include "post/tonemap.h"
-#include "scene/terrain_pass.h"
+#include "lighting/lighting_query.h"
+#include "sky/model/atmosphere_file.h"
+#include "sky/model/units.h"
+#include "sky/testing.h"
 
 namespace sky {
-namespace {
-
-// Restores the GL bindings a pass may change, so the host's state survives a frame.
-class GlStateGuard {
- public:
-  GlStateGuard() {
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb_);
-    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb_);
-    glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
-    glGetIntegerv(GL_VIEWPORT, viewport_);
-    blend_ = glIsEnabled(GL_BLEND);
-    depth_ = glIsEnabled(GL_DEPTH_TEST);
-  }
-  ~GlStateGuard() {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fb_));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fb_));
-    // A program or VAO deleted while current stays alive only until unbound: restore only what
-    // still exists.
-    glUseProgram(glIsProgram(static_cast<GLuint>(program_)) ? static_cast<GLuint>(program_) : 0);
-    glBindVertexArray(glIsVertexArray(static_cast<GLuint>(vao_)) ? static_cast<GLuint>(vao_) : 0);
-    glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
-    blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-    depth_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-  }
-
- private:
-  GLint draw_fb_ = 0, read_fb_ = 0, program_ = 0, vao_ = 0, viewport_[4] = {};
-  GLboolean blend_ = GL_FALSE, depth_ = GL_FALSE;
-};
-
-Image readTexture(GLuint texture, int width, int height, int channels) {
-  Image img;
-  img.width = width;
-  img.height = height;
-  img.channels = channels;
-  std::vector<float> rgba(static_cast<size_t>(width) * height * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(rgba.size() * sizeof(float)), rgba.data());
-  // GL rows run bottom to top; images here run top to bottom.
-  img.pixels.resize(static_cast<size_t>(width) * height * channels);
-  for (int y = 0; y < height; ++y) {
-    const size_t src_row = static_cast<size_t>(height - 1 - y) * width;
-    for (int x = 0; x < width; ++x) {
-      for (int c = 0; c < channels; ++c) {
-        img.pixels[(static_cast<size_t>(y) * width + x) * channels + c] = rgba[(src_row + x) * 4 + c];
-      }
-    }
-  }
-  return img;
-}
-
-Image readTarget(const RenderTarget& t, int channels) { return readTexture(t.texture.id(), t.width, t.height, channels); }
-
-}  // namespace
-
-struct Renderer::Impl {
-  Context& context;
-  gl::ShaderCache shaders;
-  gl::GpuTimers timers;
-  RenderTargets targets;
-  gl::VertexArray empty_vao = gl::createVertexArray();
-  gl::Buffer atmosphere_block = gl::createBuffer();
-  gl::Buffer view_block = gl::createBuffer();
-  gl::Buffer post_block = gl::createBuffer();
-  gl::Buffer cloud_block = gl::createBuffer();
-  CloudVolumes cloud_volumes;
-  CloudTargets cloud_targets;
-  CloudReprojection cloud_reprojection;  // clouds.quality.reprojection: history and blue-noise jitter
-  CloudShadowMap cloud_shadow_map;
-  LutTexture transmittance_lut, irradiance_lut, sky_view_lut;
-  MultipleScatteringLuts multiple_scattering;
-  AerialPerspectiveLut aerial_perspective;
-  Scene scene;
-  OutputRequest output;
-  FramePlan plan;
-  std::string loaded_atmosphere;  // preset|file key of what atmosphere_block holds
-  double atmosphere_top_altitude_m = 0;
-  // Inputs of the LUTs as last built; a LUT whose key matches is not rebuilt.
-  std::string atmosphere_luts_key, sky_view_key;
-  bool has_scene = false;
-  HostTargets host;
-
-  std::string atmosphereLutsKey() const {
-    const AtmosphereQuality& q = scene.sky.quality;
-    return loaded_atmosphere + "|" + multipleScatteringName(scene.sky.multiple_scattering) + "|" +
-           std::to_string(q.multiple_scattering_orders) + "/" + std::to_string(q.multiple_scattering_higher_steps) +
-           "/" + std::to_string(q.multiple_scattering_higher_sqrt_directions) + "|" +
-           std::to_string(q.transmittance_width) + "x" + std::to_string(q.transmittance_height) +
-           "/" + std::to_string(q.transmittance_segments) + "|" + std::to_string(q.multiple_scattering_size) + "/" +
-           std::to_string(q.multiple_scattering_steps) + "/" + std::to_string(q.multiple_scattering_sqrt_directions) +
-           "|" + std::to_string(q.irradiance_width) + "x" + std::to_string(q.irradiance_height) + "/" +
-           std::to_string(q.irradiance_steps) + "/" + std::to_string(q.irradiance_sqrt_directions);
-  }
-  std::string skyViewKey() const {
-    const AtmosphereQuality& q = scene.sky.quality;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "|%.9g|%.9g|%dx%d/%d", scene.camera.altitude_m, scene.sun.zenith_deg,
-                  q.sky_view_width, q.sky_view_height, q.sky_view_steps);
-    return atmosphereLutsKey() + buf;
-  }
-  FrameCache cache() const {
-    return {atmosphere_top_altitude_m, atmosphere_luts_key == atmosphereLutsKey(), sky_view_key == skyViewKey(),
-            host.depth_texture != 0, cloud_volumes.noise_seed, cloud_volumes.weather_seed};
-  }
-  void bindLuts() const {
-    glBindTextureUnit(binding::kUnitTransmittance, transmittance_lut.id());
-    glBindTextureUnit(binding::kUnitMultipleScattering, multiple_scattering.total.id());
-    glBindTextureUnit(binding::kUnitIrradiance, irradiance_lut.id());
-    glBindTextureUnit(binding::kUnitSkyView, sky_view_lut.id());
-    glBindTextureUnit(binding::kUnitAerialPerspective, aerial_perspective.inscatter.id());
-    glBindTextureUnit(binding::kUnitAerialTransmittance, aerial_perspective.transmittance.id());
-    const RenderTarget* color = targets.find("scene_color");
-    const RenderTarget* depth = targets.find("scene_depth");
-    const bool from_host = host.depth_texture != 0;
-    glBindTextureUnit(binding::kUnitSceneColor, from_host ? host.color_texture : color ? color->texture.id() : 0);
-    glBindTextureUnit(binding::kUnitDepth, from_host ? host.depth_texture : depth ? depth->texture.id() : 0);
-    glBindTextureUnit(binding::kUnitCloudBase, cloud_volumes.base.id());
-    glBindTextureUnit(binding::kUnitCloudDetail, cloud_volumes.detail.id());
-    glBindTextureUnit(binding::kUnitCloudCurl, cloud_volumes.curl.id());
-    glBindTextureUnit(binding::kUnitCloudWeather, cloud_volumes.weather.id());
-    // The composite reads the resolved full-resolution layer under reprojection.
-    const bool resolved = cloud_reprojection.resolvedLayer() != 0;
-    glBindTextureUnit(binding::kUnitCloudLayer, resolved ? cloud_reprojection.resolvedLayer() : cloud_targets.layer.id());
-    glBindTextureUnit(binding::kUnitCloudDistance,
-                      resolved ? cloud_reprojection.resolvedAux() : cloud_targets.distance.id());
-    glBindTextureUnit(binding::kUnitCloudShadowDepth, cloud_shadow_map.depth.id());
-    glBindTextureUnit(binding::kUnitCloudShadowRange, cloud_shadow_map.range.id());
-  }
-
-  Impl(Context& c, const RendererOptions& o)
-      : context(c),
-        shaders(o.shader_dir.empty() ? gl::shaderFilesFromEnvironment() : gl::ShaderFiles(o.shader_dir)),
-        timers(o.synchronous_timing) {
-    cloud_reprojection.setJitter(o.cloud_jitter);
-    glNamedBufferStorage(atmosphere_block.id(), sizeof(GpuAtmosphere), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glNamedBufferStorage(view_block.id(), sizeof(GpuView), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glNamedBufferStorage(post_block.id(), sizeof(GpuPost), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    glNamedBufferStorage(cloud_block.id(), sizeof(GpuClouds), nullptr, GL_DYNAMIC_STORAGE_BIT);
-  }
-};
-
-Renderer::Renderer(Context& context, RendererOptions options)
-    : impl_(std::make_unique<Impl>(context, options)) {}
-
-Renderer::~Renderer() = default;
-
 namespace {
 
 // llvmpipe stops every loop of a shader invocation once the invocation has run 65535 loop
@@ -186,7 +27,7 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
   for (const PlannedPass& p : plan.passes) {
     if (p.loop_iterations > kLlvmpipeLoopLimit) {
       const std::string knobs =
-          p.name == "cloud_march"
+          p.id == PassId::CloudMarch
               ? "for cloud_march: (clouds.quality.steps + 8) * (clouds.quality.light_steps + 2 + "
                 "min(clouds.ms_octaves + 1, 8)) must be <= 65535: lower clouds.quality.steps or clouds.quality.light_steps"
               : "for brute_force_sky: primary_steps * (light_steps + 1) + light_steps must be <= 65535";
@@ -196,188 +37,517 @@ void checkDriverLimits(const FramePlan& plan, const ContextInfo& info) {
   }
 }
 
+gl::TimingMode timingMode(PassTiming t) {
+  switch (t) {
+    case PassTiming::Off: return gl::TimingMode::Off;
+    case PassTiming::Queries: return gl::TimingMode::Queries;
+    case PassTiming::Synchronous: return gl::TimingMode::Synchronous;
+  }
+  return gl::TimingMode::Off;
+}
+
+// The clouds' fields whose change needs a new plan: all but the field's motion (wind, time,
+// offset), which the cloud block carries every frame.
+CloudsDesc planningFields(CloudsDesc c) {
+  c.offset_m[0] = c.offset_m[1] = 0;
+  c.wind_mps[0] = c.wind_mps[1] = 0;
+  c.time_s = 0;
+  return c;
+}
+
+// What the plan depends on: the content's version and what the view decides.
+struct PlanKey {
+  long long content_version = -1;
+  bool camera_inside = true, host_geometry = false, equirect = false;
+  bool operator==(const PlanKey&) const = default;
+};
+
+// The inputs the sky-view LUT was built for.
+struct SkyViewKey {
+  long long atmosphere_version = -1;
+  double camera_altitude_m = -1, sun_zenith_rad = -1;
+  bool operator==(const SkyViewKey&) const = default;
+};
+
 }  // namespace
+
+struct Renderer::Impl {
+  Context& context;
+  RendererOptions options;
+  gl::ShaderCache shaders;
+  gl::GpuTimers timers;
+  UniformBlocks blocks;
+  RenderTargets targets;
+  gl::VertexArray empty_vao = gl::createVertexArray();
+  AtmosphereLuts luts;
+  CloudResources clouds;
+  LightingQuery lighting;
+
+  // Content.
+  Scene content;  // camera and size unused: they are the view's
+  OutputRequest output;
+  model::Atmosphere atmosphere;
+  contract::AtmosphereBlock atmosphere_block{};
+  double atmosphere_top_altitude_m = 0;
+  // Versions: content (any change that can change the plan), atmosphere (the LUTs' inputs).
+  long long content_version = 0, atmosphere_version = 0;
+  long long built_atmosphere_version = -1;
+  SkyViewKey built_sky_view;
+
+  // The plan and its compiled programs.
+  FramePlan plan;
+  std::vector<std::vector<GLuint>> programs;
+  PlanKey plan_key;
+  long long plan_version = 0;
+
+  // This frame.
+  FrameView view;
+  FrameTarget target;
+  gl::Framebuffer host_framebuffer;
+  GLuint host_framebuffer_color = 0;
+  std::vector<PassTime> times;
+  bool has_frame = false;
+
+  // The last setScene, and whether plan() describes its view (setScene and renderFrame) or the
+  // host's last one (render).
+  Scene scene;
+  View scene_view;
+  bool scene_view_current = true;
+
+  Impl(Context& c, const RendererOptions& o)
+      : context(c),
+        options(o),
+        shaders(o.shader_dir.empty() ? gl::shaderFilesFromEnvironment() : gl::ShaderFiles(o.shader_dir)),
+        timers(timingMode(o.timing)) {
+    clouds.reprojection.setJitter(o.cloud_jitter);
+    loadAtmosphere(content.atmosphere);
+  }
+
+  // Loads and converts; commits only if both succeed.
+  void loadAtmosphere(const AtmosphereDesc& desc) {
+    validateAtmosphereDesc(desc);
+    model::Atmosphere a = loadChannelAtmosphere(desc.preset, desc.file);
+    commitAtmosphere(std::move(a));
+  }
+  void commitAtmosphere(model::Atmosphere a) {
+    const contract::AtmosphereBlock block = toAtmosphereBlock(a);
+    const double top = a.top_radius_m - a.bottom_radius_m;
+    if (content.clouds.enabled) validateSceneAgainstAtmosphere(content, top);
+    atmosphere = std::move(a);
+    atmosphere_block = block;
+    atmosphere_top_altitude_m = top;
+    blocks.set(atmosphere_block);
+    ++atmosphere_version;
+    ++content_version;
+  }
+
+  PlanContext planContext(const FrameView& v) const {
+    PlanContext c;
+    c.atmosphere_top_altitude_m = atmosphere_top_altitude_m;
+    c.camera_altitude_m = v.camera_altitude_m;
+    c.host_geometry = v.host_geometry;
+    c.equirect = v.equirect;
+    return c;
+  }
+
+  // Replans when the content changed or the view crossed what the plan depends on.
+  void ensurePlan(const FrameView& v) {
+    const PlanKey key{content_version, v.camera_altitude_m < atmosphere_top_altitude_m, v.host_geometry, v.equirect};
+    if (key == plan_key) return;
+    FramePlan p = planFrame(content, output, planContext(v));
+    checkDriverLimits(p, context.info());
+    std::vector<std::vector<GLuint>> progs;
+    for (const PlannedPass& pass : p.passes) {
+      std::vector<GLuint>& ids = progs.emplace_back();
+      for (const ShaderProgram& s : pass.programs) {
+        ids.push_back(shaders.program({s.vertex, s.fragment, s.compute, s.defines}));
+      }
+    }
+    plan = std::move(p);
+    programs = std::move(progs);
+    plan_key = key;
+    ++plan_version;
+  }
+
+  bool due(const PlannedPass& p, const FrameView& v) const {
+    switch (p.schedule) {
+      case PassSchedule::AtmosphereChange: return built_atmosphere_version != atmosphere_version;
+      case PassSchedule::SkyViewChange:
+        return built_atmosphere_version != atmosphere_version ||
+               !(built_sky_view == SkyViewKey{atmosphere_version, v.camera_altitude_m, v.sun_zenith_rad});
+      case PassSchedule::CloudSeedChange:
+        return p.id == PassId::CloudNoise ? clouds.volumes.noise_seed != content.clouds.seed
+                                          : clouds.volumes.weather_seed != content.clouds.seed;
+      case PassSchedule::EveryFrame: return true;
+    }
+    return true;
+  }
+
+  // The frame's colour: the host's (composited in place) or the renderer's radiance target.
+  void prepareTarget(const View& v) {
+    target = {};
+    if (v.host.color_texture != 0) {
+      if (!host_framebuffer || host_framebuffer_color != v.host.color_texture) {
+        host_framebuffer = gl::createFramebuffer();
+        glNamedFramebufferTexture(host_framebuffer.id(), GL_COLOR_ATTACHMENT0, v.host.color_texture, 0);
+        if (glCheckNamedFramebufferStatus(host_framebuffer.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+          host_framebuffer = {};
+          throw std::invalid_argument("View.host.color_texture cannot be rendered to (an RGBA16F or RGBA32F 2D texture)");
+        }
+        host_framebuffer_color = v.host.color_texture;
+      }
+      target = {host_framebuffer.id(), v.host.color_texture, v.host.depth_texture, v.x, v.y, v.width, v.height};
+      return;
+    }
+    const RenderTarget& r = targets.get(TargetId::Radiance, v.width, v.height, GL_RGBA32F);
+    target = {r.framebuffer.id(), r.texture.id(), 0, 0, 0, v.width, v.height};
+  }
+
+  void bindTextures() const {
+    glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
+    glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING, luts.multiple_scattering.total.id());
+    glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
+    glBindTextureUnit(contract::UNIT_SKY_VIEW, luts.sky_view.id());
+    glBindTextureUnit(contract::UNIT_AERIAL_PERSPECTIVE, luts.aerial_perspective.inscatter.id());
+    glBindTextureUnit(contract::UNIT_AERIAL_TRANSMITTANCE, luts.aerial_perspective.transmittance.id());
+    glBindTextureUnit(contract::UNIT_DEPTH, target.depth_texture);
+    glBindTextureUnit(contract::UNIT_CLOUD_BASE, clouds.volumes.base.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_DETAIL, clouds.volumes.detail.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_CURL, clouds.volumes.curl.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_WEATHER, clouds.volumes.weather.id());
+    // The composite reads the resolved full-resolution layer under reprojection.
+    const bool resolved = clouds.reprojection.resolvedLayer() != 0;
+    glBindTextureUnit(contract::UNIT_CLOUD_LAYER,
+                      resolved ? clouds.reprojection.resolvedLayer() : clouds.targets.layer.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_DISTANCE,
+                      resolved ? clouds.reprojection.resolvedAux() : clouds.targets.distance.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_SHADOW_DEPTH, clouds.shadow_map.depth.id());
+    glBindTextureUnit(contract::UNIT_CLOUD_SHADOW_RANGE, clouds.shadow_map.range.id());
+  }
+
+  const std::vector<PassTime>& render(const View& v) {
+    if ((v.host.color_texture == 0) != (v.host.depth_texture == 0)) {
+      throw std::invalid_argument("View.host: give both color_texture and depth_texture, or neither");
+    }
+    FrameView fv = makeFrameView(v, content.sun, atmosphere.bottom_radius_m, content.sky_march);
+    if (v.host.color_texture == 0) {  // the renderer's own target starts at its origin
+      fv.block.viewport_origin[0] = fv.block.viewport_origin[1] = 0.0f;
+    }
+    ensurePlan(fv);
+    gl::StateGuard guard;
+    view = fv;
+    prepareTarget(v);
+    blocks.set(view.block);
+    if (content.clouds.enabled) blocks.set(makeCloudBlock(content.clouds, view));
+    blocks.bindAll();
+    PassContext ctx{shaders, blocks, targets, content, view, target, luts, clouds, empty_vao.id(), plan_version};
+    times.clear();
+    timers.beginFrame(plan.passes.size());
+    bool atmosphere_built = false;
+    for (size_t i = 0; i < plan.passes.size(); ++i) {
+      const PlannedPass& pass = plan.passes[i];
+      if (!due(pass, view)) continue;
+      bindTextures();
+      ctx.pass = &pass;
+      ctx.programs = &programs[i];
+      timers.begin(i);
+      passDesc(pass.id).run(ctx);
+      const double cpu_ms = timers.end(i);
+      gl::pollErrors(pass.name.c_str());
+      times.push_back({passDesc(pass.id).name, 0.0, cpu_ms});
+      if (pass.schedule == PassSchedule::AtmosphereChange) atmosphere_built = true;
+      if (pass.id == PassId::SkyViewLut) built_sky_view = {atmosphere_version, view.camera_altitude_m, view.sun_zenith_rad};
+    }
+    if (atmosphere_built) {
+      built_atmosphere_version = atmosphere_version;
+      ++luts.builds;
+    }
+    // Times of this frame (synchronous) or the newest finished one (queries), by plan position.
+    size_t k = 0;
+    for (size_t i = 0; i < plan.passes.size() && k < times.size(); ++i) {
+      if (times[k].name == plan.passes[i].name) times[k++].gpu_ms = timers.gpuMs(i);
+    }
+    has_frame = true;
+    return times;
+  }
+};
+
+Renderer::Renderer(Context& context, RendererOptions options)
+    : impl_(std::make_unique<Impl>(context, options)) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::setAtmosphere(const AtmosphereDesc& atmosphere) {
+  if (atmosphere == impl_->content.atmosphere) return;
+  impl_->loadAtmosphere(atmosphere);
+  impl_->content.atmosphere = atmosphere;
+}
+
+void Renderer::setAtmosphere(const model::Atmosphere& atmosphere) {
+  model::validateAtmosphere(atmosphere);
+  if (atmosphere.wavelengths_nm != model::channelWavelengths()) {
+    throw std::invalid_argument("atmosphere.wavelengths_nm must be the channel wavelengths 680, 550, 440 nm");
+  }
+  impl_->commitAtmosphere(atmosphere);
+  impl_->content.atmosphere = {"", "(set in code: " + atmosphere.name + ")"};
+}
+
+void Renderer::setSky(const SkyDesc& sky) {
+  Scene& c = impl_->content;
+  if (sky == c.sky) return;
+  validateSky(sky);
+  const bool luts = !(sky.quality == c.sky.quality) || sky.multiple_scattering != c.sky.multiple_scattering;
+  c.sky = sky;
+  if (luts) ++impl_->atmosphere_version;
+  ++impl_->content_version;
+}
+
+void Renderer::setSkyMarch(const SkyMarchQuality& quality) {
+  Scene& c = impl_->content;
+  if (quality == c.sky_march) return;
+  validateSkyMarch(quality);
+  c.sky_march = quality;
+  ++impl_->content_version;
+}
+
+void Renderer::setSun(const SunDesc& sun) {
+  if (sun == impl_->content.sun) return;
+  validateSun(sun);
+  impl_->content.sun = sun;  // the view, the sky-view LUT and the cloud block follow it per frame
+}
+
+void Renderer::setClouds(const CloudsDesc& clouds) {
+  Scene& c = impl_->content;
+  if (clouds == c.clouds) return;
+  validateClouds(clouds);
+  if (clouds.enabled) {
+    Scene s;
+    s.clouds = clouds;
+    validateSceneAgainstAtmosphere(s, impl_->atmosphere_top_altitude_m);
+  }
+  const bool replan = !(planningFields(clouds) == planningFields(c.clouds));
+  c.clouds = clouds;
+  if (replan) ++impl_->content_version;
+}
+
+void Renderer::setTerrain(const TerrainDesc& terrain) {
+  Scene& c = impl_->content;
+  if (terrain == c.terrain) return;
+  validateTerrain(terrain);
+  c.terrain = terrain;
+  ++impl_->content_version;
+}
+
+void Renderer::setExposure(const ExposureDesc& exposure) {
+  Scene& c = impl_->content;
+  if (exposure == c.exposure) return;
+  validateExposure(exposure);
+  c.exposure = exposure;
+  ++impl_->content_version;
+}
+
+void Renderer::setOutput(const OutputRequest& output) {
+  if (output == impl_->output) return;
+  impl_->output = output;
+  ++impl_->content_version;
+}
+
+const std::vector<PassTime>& Renderer::render(const View& view) {
+  impl_->scene_view_current = false;
+  return impl_->render(view);
+}
 
 void Renderer::setScene(const Scene& scene, const OutputRequest& output) {
   validateScene(scene);
   Impl& m = *impl_;
-  // Plan first, upload after: a refused scene leaves the renderer as it was.
-  const std::string key = scene.atmosphere.preset + "|" + scene.atmosphere.file;
-  std::optional<model::Atmosphere> atm;  // re-read only when the atmosphere changes
-  if (key != m.loaded_atmosphere) atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
-  const Scene previous_scene = m.scene;
-  const OutputRequest previous_output = m.output;
-  const std::string previous_key = m.loaded_atmosphere;
-  const double previous_top = m.atmosphere_top_altitude_m;
+  // Everything is checked before anything is committed: a refused scene leaves the renderer as
+  // it was.
+  model::Atmosphere atm;
+  const bool new_atmosphere = !(scene.atmosphere == m.content.atmosphere);
+  double top = m.atmosphere_top_altitude_m;
+  if (new_atmosphere) {
+    atm = loadChannelAtmosphere(scene.atmosphere.preset, scene.atmosphere.file);
+    (void)toAtmosphereBlock(atm);
+    top = atm.top_radius_m - atm.bottom_radius_m;
+  }
+  validateSceneAgainstAtmosphere(scene, top);
+  const View v = sceneCaptureView(scene);
+  {
+    FrameView fv = makeFrameView(v, scene.sun, new_atmosphere ? atm.bottom_radius_m : m.atmosphere.bottom_radius_m,
+                                 scene.sky_march);
+    PlanContext ctx = m.planContext(fv);
+    ctx.atmosphere_top_altitude_m = top;
+    checkDriverLimits(planFrame(scene, output, ctx), m.context.info());
+  }
+  if (new_atmosphere) {
+    // Checked against the new clouds (above), committed with the old ones; setClouds follows.
+    const CloudsDesc old_clouds = m.content.clouds;
+    m.content.clouds = scene.clouds;
+    m.commitAtmosphere(std::move(atm));
+    m.content.clouds = old_clouds;
+    m.content.atmosphere = scene.atmosphere;
+  }
+  setSky(scene.sky);
+  setSkyMarch(scene.sky_march);
+  setSun(scene.sun);
+  setClouds(scene.clouds);
+  setTerrain(scene.terrain);
+  setExposure(scene.exposure);
+  setOutput(output);
   m.scene = scene;
-  m.output = output;
-  if (atm) {
-    m.loaded_atmosphere = key;
-    m.atmosphere_top_altitude_m = atm->top_radius_m - atm->bottom_radius_m;
-  }
-  try {
-    validateSceneAgainstAtmosphere(scene, m.atmosphere_top_altitude_m);
-    FramePlan plan = planFrame(scene, output, m.cache());
-    checkDriverLimits(plan, m.context.info());
-    const GpuAtmosphere gpu = atm ? toGpuAtmosphere(*atm) : GpuAtmosphere{};
-    m.plan = std::move(plan);
-    if (atm) glNamedBufferSubData(m.atmosphere_block.id(), 0, sizeof gpu, &gpu);
-  } catch (...) {
-    m.scene = previous_scene;
-    m.output = previous_output;
-    m.loaded_atmosphere = previous_key;
-    m.atmosphere_top_altitude_m = previous_top;
-    throw;
-  }
-  const GpuView view = makeGpuView(scene);
-  glNamedBufferSubData(m.view_block.id(), 0, sizeof view, &view);
-  if (scene.clouds.enabled) {
-    const GpuClouds clouds = makeGpuClouds(scene);
-    glNamedBufferSubData(m.cloud_block.id(), 0, sizeof clouds, &clouds);
-  }
-  m.has_scene = true;
+  m.scene_view = v;
+  m.scene_view_current = true;
 }
 
-const FramePlan& Renderer::plan() const { return impl_->plan; }
-
-void Renderer::setHostTargets(const HostTargets& targets) {
-  if ((targets.color_texture == 0) != (targets.depth_texture == 0)) {
-    throw std::invalid_argument("HostTargets: give both color_texture and depth_texture, or neither");
-  }
-  impl_->host = targets;
+const std::vector<PassTime>& Renderer::renderFrame() {
+  impl_->scene_view_current = true;
+  return impl_->render(impl_->scene_view);
 }
 
-CameraMatrices Renderer::camera() const { return cameraMatrices(impl_->scene); }
+View Renderer::sceneView() const { return impl_->scene_view; }
 
-void Renderer::invalidateLuts() {
-  impl_->atmosphere_luts_key.clear();
-  impl_->sky_view_key.clear();
-}
 const Scene& Renderer::scene() const { return impl_->scene; }
 
-std::vector<PassTime> Renderer::renderFrame() {
-  if (!impl_->has_scene) throw std::logic_error("Renderer::renderFrame before setScene");
+const FramePlan& Renderer::plan() const {
   Impl& m = *impl_;
-  // LUTs built by an earlier frame drop out of this frame's plan.
-  m.plan = planFrame(m.scene, m.output, m.cache());
-  GlStateGuard guard;
-  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockAtmosphere, m.atmosphere_block.id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockView, m.view_block.id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, binding::kBlockClouds, m.cloud_block.id());
-  PassContext ctx{m.shaders, m.targets, m.scene, m.empty_vao.id(),
-                  m.atmosphere_block.id(), m.view_block.id(), m.post_block.id()};
-  const AtmosphereQuality& q = m.scene.sky.quality;
-  for (const PlannedPass& pass : m.plan.passes) {
-    m.timers.begin(pass.name);
-    m.bindLuts();
-    if (pass.name == "brute_force_sky") runBruteForceSky(ctx, pass);
-    else if (pass.name == "transmittance_lut") {
-      runTransmittanceLut(m.shaders, {q.transmittance_width, q.transmittance_height, q.transmittance_segments},
-                          m.transmittance_lut);
-    } else if (pass.name == "multiple_scattering_lut") {
-      runMultipleScatteringLut(m.shaders, q, pass.defines, m.multiple_scattering);
-    } else if (pass.name == "irradiance_lut") {
-      runIrradianceLut(m.shaders, q, pass.defines, m.irradiance_lut);
-      m.atmosphere_luts_key = m.atmosphereLutsKey();
-    } else if (pass.name == "sky_view_lut") {
-      runSkyViewLut(m.shaders, q, pass.defines, m.sky_view_lut);
-      m.sky_view_key = m.skyViewKey();
-    } else if (pass.name == "terrain") {
-      runTerrainPass(ctx, pass);
-    } else if (pass.name == "aerial_perspective_lut") {
-      runAerialPerspectiveLut(m.shaders, q, pass.defines, m.aerial_perspective);
-    } else if (pass.name == "cloud_noise") {
-      runCloudNoise(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
-    } else if (pass.name == "cloud_weather") {
-      runCloudWeather(m.shaders, m.scene.clouds.seed, m.cloud_volumes);
-    } else if (pass.name == "cloud_shadow_map") {
-      runCloudShadowMap(m.shaders, m.scene.clouds.quality.shadow_map_size, m.cloud_shadow_map);
-    } else if (pass.name == "cloud_march") {
-      runCloudMarch(ctx, pass, m.cloud_targets, m.cloud_reprojection.beginFrame(m.scene, pass, m.atmosphereLutsKey()));
-    } else if (pass.name == "cloud_reprojection") {
-      m.cloud_reprojection.resolve(ctx, pass, m.cloud_targets);
-    } else if (pass.name == "sky") runSkyPass(ctx, pass);
-    else if (pass.name == "tonemap") runTonemap(ctx, pass);
-    else throw std::logic_error("no driver for planned pass " + pass.name);
-    m.timers.end();
-    gl::pollErrors(pass.name.c_str());
+  // For the view the next frame is likely to render: the scene's, or the host's last.
+  if (m.scene_view_current || !m.has_frame) {
+    const View& v = m.scene_view.width > 0 ? m.scene_view : sceneCaptureView(m.scene);
+    m.ensurePlan(makeFrameView(v, m.content.sun, m.atmosphere.bottom_radius_m, m.content.sky_march));
+  } else {
+    m.ensurePlan(m.view);
   }
-  std::vector<PassTime> out;
-  for (const gl::PassTiming& t : impl_->timers.collect()) out.push_back({t.name, t.gpu_ms, t.cpu_ms});
-  return out;
+  return m.plan;
 }
 
 Image Renderer::readRadiance() const {
-  const RenderTarget* t = impl_->targets.find("radiance");
-  if (!t) throw std::logic_error("readRadiance: no frame rendered");
-  return readTarget(*t, 3);
+  const Impl& m = *impl_;
+  if (!m.has_frame) throw std::logic_error("readRadiance: no frame rendered");
+  gl::StateGuard guard;
+  return readTextureRegion(m.target.color_texture, m.target.x, m.target.y, m.target.width, m.target.height, 3);
 }
 
 Image Renderer::readCloudLayer() const {
-  const CloudTargets& t = impl_->cloud_targets;
-  if (!t) throw std::logic_error("readCloudLayer: no cloud frame rendered (clouds.enabled false?)");
-  const CloudReprojection& r = impl_->cloud_reprojection;
-  if (r.resolvedLayer()) return readTexture(r.resolvedLayer(), r.width(), r.height(), 4);
-  return readTexture(t.layer.id(), t.width, t.height, 4);
+  const CloudResources& c = impl_->clouds;
+  if (!c.targets) throw std::logic_error("readCloudLayer: no cloud frame rendered (clouds.enabled false?)");
+  gl::StateGuard guard;
+  const CloudReprojection& r = c.reprojection;
+  if (r.resolvedLayer()) return readTextureRegion(r.resolvedLayer(), 0, 0, r.width(), r.height(), 4);
+  return readTextureRegion(c.targets.layer.id(), 0, 0, c.targets.width, c.targets.height, 4);
 }
 
 Image Renderer::readCloudDistance() const {
-  const CloudTargets& t = impl_->cloud_targets;
-  if (!t) throw std::logic_error("readCloudDistance: no cloud frame rendered (clouds.enabled false?)");
-  const CloudReprojection& r = impl_->cloud_reprojection;
-  if (r.resolvedAux()) return readTexture(r.resolvedAux(), r.width(), r.height(), 1);
-  return readTexture(t.distance.id(), t.width, t.height, 1);
-}
-
-VolumeImage Renderer::readCloudVolume(const std::string& name) const {
-  return sky::readCloudVolume(impl_->cloud_volumes, name);
+  const CloudResources& c = impl_->clouds;
+  if (!c.targets) throw std::logic_error("readCloudDistance: no cloud frame rendered (clouds.enabled false?)");
+  gl::StateGuard guard;
+  const CloudReprojection& r = c.reprojection;
+  if (r.resolvedAux()) return readTextureRegion(r.resolvedAux(), 0, 0, r.width(), r.height(), 1);
+  return readTextureRegion(c.targets.distance.id(), 0, 0, c.targets.width, c.targets.height, 1);
 }
 
 Image Renderer::readTonemapped() const {
-  const RenderTarget* t = impl_->targets.find("tonemapped");
+  const RenderTarget* t = impl_->targets.find(TargetId::Tonemapped);
   if (!t || !impl_->plan.has("tonemap")) throw std::logic_error("readTonemapped: no tonemap pass planned");
-  return readTarget(*t, 3);
+  gl::StateGuard guard;
+  return readTextureRegion(t->texture.id(), 0, 0, t->width, t->height, 3);
 }
 
 void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const {
-  const RenderTarget* t = impl_->targets.find("tonemapped");
+  const RenderTarget* t = impl_->targets.find(TargetId::Tonemapped);
   if (!t) throw std::logic_error("blitTonemapped: no tonemap pass planned");
+  gl::StateGuard guard;
   glBlitNamedFramebuffer(t->framebuffer.id(), framebuffer, 0, 0, t->width, t->height, 0, 0, width, height,
                          GL_COLOR_BUFFER_BIT, GL_LINEAR);
 }
 
-std::vector<std::string> Renderer::allocatedTextures() const {
-  std::vector<std::string> names = impl_->targets.names();
-  const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
-      {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
+SunLight Renderer::sunLight(const glm::dvec3& world_position_m) {
+  Impl& m = *impl_;
+  if (m.built_atmosphere_version != m.atmosphere_version) {
+    throw std::logic_error("sunLight: render a frame first (the atmosphere LUTs are not built)");
+  }
+  gl::StateGuard guard;
+  return m.lighting.sun(world_position_m, m.content, m.atmosphere_block, m.view, m.luts, m.clouds, m.blocks, m.shaders);
+}
+
+SkyAmbient Renderer::skyAmbient(const glm::dvec3& world_position_m) {
+  Impl& m = *impl_;
+  if (m.built_atmosphere_version != m.atmosphere_version) {
+    throw std::logic_error("skyAmbient: render a frame first (the atmosphere LUTs are not built)");
+  }
+  gl::StateGuard guard;
+  return m.lighting.ambient(world_position_m, m.content, m.atmosphere_block, m.view, m.luts, m.blocks, m.shaders);
+}
+
+HostLightingResources Renderer::lightingResources() const {
+  const Impl& m = *impl_;
+  return {m.luts.transmittance.id(), m.luts.aerial_perspective.inscatter.id(),
+          m.luts.aerial_perspective.transmittance.id(), m.content.sky.quality.aerial_perspective_distance_m};
+}
+
+// Test hooks (sky/testing.h).
+struct RendererTesting {
+  static Renderer::Impl& impl(const Renderer& r) { return *r.impl_; }
+};
+
+namespace testing {
+
+VolumeImage readCloudVolume(const Renderer& r, const std::string& name) {
+  gl::StateGuard guard;
+  return sky::readCloudVolume(RendererTesting::impl(r).clouds.volumes, name);
+}
+
+std::vector<std::string> allocatedTextures(const Renderer& r) {
+  const Renderer::Impl& m = RendererTesting::impl(r);
+  std::vector<std::string> names = m.targets.names();
+  const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
+                                                            {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
+                                                            {"irradiance_lut", &m.luts.irradiance},
+                                                            {"sky_view_lut", &m.luts.sky_view}};
   for (const auto& [name, lut] : luts) {
     if (*lut) names.push_back(name);
   }
-  if (impl_->aerial_perspective.size > 0) names.push_back("aerial_perspective_lut");
-  const CloudVolumes& v = impl_->cloud_volumes;
+  if (m.luts.aerial_perspective.size > 0) names.push_back("aerial_perspective_lut");
+  const CloudResources& c = m.clouds;
   const std::pair<const char*, bool> clouds[] = {
-      {"cloud_base_noise", static_cast<bool>(v.base)}, {"cloud_detail_noise", static_cast<bool>(v.detail)},
-      {"cloud_curl_noise", static_cast<bool>(v.curl)}, {"cloud_weather", static_cast<bool>(v.weather)},
-      {"cloud_layer", static_cast<bool>(impl_->cloud_targets.layer)},
-      {"cloud_distance", static_cast<bool>(impl_->cloud_targets.distance)},
-      {"cloud_blue_noise", impl_->cloud_reprojection.blueNoiseAllocated()},
-      {"cloud_history", impl_->cloud_reprojection.historyAllocated()},
-      {"cloud_shadow_map", static_cast<bool>(impl_->cloud_shadow_map)}};
+      {"cloud_base_noise", static_cast<bool>(c.volumes.base)}, {"cloud_detail_noise", static_cast<bool>(c.volumes.detail)},
+      {"cloud_curl_noise", static_cast<bool>(c.volumes.curl)}, {"cloud_weather", static_cast<bool>(c.volumes.weather)},
+      {"cloud_layer", static_cast<bool>(c.targets.layer)}, {"cloud_distance", static_cast<bool>(c.targets.distance)},
+      {"cloud_blue_noise", c.reprojection.blueNoiseAllocated()}, {"cloud_history", c.reprojection.historyAllocated()},
+      {"cloud_shadow_map", static_cast<bool>(c.shadow_map)}};
   for (const auto& [name, allocated] : clouds) {
     if (allocated) names.push_back(name);
   }
   return names;
 }
 
-GLuint Renderer::lutTexture(const std::string& name) const {
-  const std::pair<const char*, const LutTexture*> luts[] = {
-      {"transmittance_lut", &impl_->transmittance_lut}, {"multiple_scattering_lut", &impl_->multiple_scattering.total},
-      {"irradiance_lut", &impl_->irradiance_lut}, {"sky_view_lut", &impl_->sky_view_lut}};
+unsigned lutTexture(const Renderer& r, const std::string& name) {
+  const Renderer::Impl& m = RendererTesting::impl(r);
+  const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
+                                                            {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
+                                                            {"irradiance_lut", &m.luts.irradiance},
+                                                            {"sky_view_lut", &m.luts.sky_view}};
   for (const auto& [n, lut] : luts) {
     if (name == n) return lut->id();
   }
   throw std::invalid_argument("no LUT named " + name);
 }
 
+void invalidateLuts(Renderer& r) {
+  Renderer::Impl& m = RendererTesting::impl(r);
+  m.built_atmosphere_version = -1;
+  m.built_sky_view = {};
+}
+
+std::vector<std::string> passesDue(Renderer& r, const View& view) {
+  Renderer::Impl& m = RendererTesting::impl(r);
+  const FrameView fv = makeFrameView(view, m.content.sun, m.atmosphere.bottom_radius_m, m.content.sky_march);
+  m.ensurePlan(fv);
+  std::vector<std::string> out;
+  for (const PlannedPass& p : m.plan.passes) {
+    if (m.due(p, fv)) out.push_back(p.name);
+  }
+  return out;
+}
+
+}  // namespace testing
 }  // namespace sky

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sky/model/atmosphere_file.h"
+#include "sky/model/units.h"
 
 namespace sky::ref::tools {
 
@@ -24,7 +25,7 @@ double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
 Atmosphere atmosphereFromFlags(const ArgParser& p) {
   if (p.has("--preset") && p.has("--atmosphere"))
     throw UsageError("give either --preset or --atmosphere, not both");
-  const auto wl = p.numbers("--wavelengths", 1e-3, 1e6, {680, 550, 440});
+  const auto wl = p.numbers("--wavelengths", 1e-3, 1e6, model::channelWavelengths());
   try {
     if (p.has("--atmosphere")) return loadAtmosphereFile(p.text("--atmosphere"), wl);
     return loadPreset(p.text("--preset", "earth"), wl);

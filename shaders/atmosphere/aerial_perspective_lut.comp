@@ -12,10 +12,10 @@
 #define AP_CLOUD_SHADOWS 0
 #endif
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 #include "model/lut_mapping.glsl"
@@ -26,7 +26,7 @@
 #if AP_CLOUD_SHADOWS
 #undef CLOUD_SHADOW_MAP
 #define CLOUD_SHADOW_MAP 1
-#include "../clouds/cloud_params.glsl"
+#include "../contract/cloud_block.glsl"
 #include "../clouds/cloud_density.glsl"
 #include "../clouds/cloud_phase.glsl"
 #include "../clouds/cloud_shell.glsl"
@@ -39,12 +39,11 @@ float scatteringCloudShadow(vec3 p, vec3 s) {
 #endif
 #include "scattering_march.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image3D inscatter_lut;
-layout(binding = 1, rgba32f) uniform writeonly image3D transmittance_lut_ap;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image3D inscatter_lut;
+layout(binding = IMAGE_OUT_1, rgba32f) uniform writeonly image3D transmittance_lut_ap;
 // Locations 2-3: 0, 10 and 11 are cloud_march.glsl's (included for the cloud shadows).
-layout(location = 2) uniform float max_distance;
-layout(location = 3) uniform int steps_per_slice;
+#include "../contract/passes/aerial_perspective_lut.glsl"
 
 void main() {
   const ivec3 size = imageSize(inscatter_lut);
@@ -62,8 +61,8 @@ void main() {
   float t_prev = 0.0;
   for (int k = 0; k < size.z; ++k) {
     const float w = unitFromTexelCoord((float(k) + 0.5) / float(size.z), float(size.z));
-    const float t = max_distance * w * w;
-    marchSegment(o, h0, d, s, t_prev, t, steps_per_slice, m);
+    const float t = params.max_distance * w * w;
+    marchSegment(o, h0, d, s, t_prev, t, params.steps_per_slice, m);
     t_prev = t;
     imageStore(inscatter_lut, ivec3(column, k), vec4(m.radiance, 1.0));
     imageStore(transmittance_lut_ap, ivec3(column, k), vec4(m.transmittance, 1.0));

@@ -9,7 +9,7 @@
 #include "../common/constants.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 
@@ -55,7 +55,7 @@ vec3 stepIntegral(vec3 sigma_t, float dt) {
 }
 
 void main() {
-  const vec3 d = viewDirection(gl_FragCoord.xy);
+  const vec3 d = viewDirection(gl_FragCoord.xy - view.viewport_origin);
   const vec3 s = view.sun_direction.xyz;
   const float R = atmosphere.bottom_radius;
   const float H_top = atmosphere.top_radius - R;

@@ -4,7 +4,7 @@
 // spherically symmetric atmosphere the radiance arriving at a point depends on its altitude h, the
 // sun's mu_s and the direction in the local frame; this LUT keeps, per (h, mu_s) texel, that
 // direction dependence as the 10 azimuth-even real SH of degree <= 3 (sh_basis.glsl), for unit
-// solar irradiance. One dispatch per order n (uniform `order`):
+// solar irradiance. One dispatch per order n (`params.order`):
 //   n = 1: L1(w) = int_0^d T sum_i rho_i sigma_s,i p_i(w . s) T_sun dt + T (albedo/pi) mu_g T_sun(ground)
 //   n > 1: L_n(w) = int_0^d T J_n(x_t, w) dt + T (albedo/pi) E_{n-1}(ground),
 //          J_n from the SH of L_{n-1} at x_t by Funk-Hecke, E_{n-1} from it by the clamped cosine
@@ -14,9 +14,9 @@
 // A viewer's multiple-scattering source is J_{>=2}(d) = Funk-Hecke of `total`.
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 #include "model/lut_mapping.glsl"
@@ -25,13 +25,11 @@
 #include "transmittance_lookup.glsl"
 
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform image2DArray total;
-layout(binding = 1, rgba32f) uniform writeonly image2DArray order_out;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
+layout(binding = IMAGE_OUT_1, rgba32f) uniform writeonly image2DArray order_out;
 layout(binding = UNIT_PREVIOUS_ORDER) uniform sampler2DArray previous_order;
-layout(location = 0) uniform int ray_steps;
-layout(location = 1) uniform int sqrt_directions;
-layout(location = 2) uniform int order;
+#include "../contract/passes/multiple_scattering_lut.glsl"
 
 void main() {
   const ivec3 size = imageSize(total);
@@ -49,11 +47,11 @@ void main() {
 
   // Directions: cos(theta) by 8-point Gauss-Legendre on each side of the horizon's cosine (the
   // field jumps there, from sky to ground), phi on [0, pi] (the field is even in phi, so the half
-  // circle counts twice). `sqrt_directions` is the number of phi samples.
+  // circle counts twice). `params.sqrt_directions` is the number of phi samples.
   vec3 c[10];
   for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
   const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
-  const int n_phi = sqrt_directions;
+  const int n_phi = params.sqrt_directions;
   for (int i = 0; i < 16 * n_phi; ++i) {
     const int node = i / n_phi;        // 0..15: 8 below the horizon, then 8 above
     const int side = node / 8;
@@ -71,8 +69,8 @@ void main() {
     const bool hits_ground = t_ground >= 0.0;
     const float D = hits_ground ? t_ground : distanceToTopFromInside(r0, cos_t, h - H_top, Rt);
     vec3 T = vec3(1.0), L = vec3(0.0);
-    const float dt = D / float(ray_steps);
-    for (int k = 0; k < ray_steps; ++k) {
+    const float dt = D / float(params.ray_steps);
+    for (int k = 0; k < params.ray_steps; ++k) {
       const vec3 p = o + (float(k) + 0.5) * dt * d;
       const float r = length(p);
       const float hp = r - Rg;
@@ -87,7 +85,7 @@ void main() {
         }
       }
       vec3 source;
-      if (order == 1) {
+      if (params.order == 1) {
         source = single * lookupSunTransmittance(r, mu_sp);
       } else {
         const vec2 uv = multipleScatteringUvFromHMuS(Rg, Rt, hp, mu_sp, lut_size);
@@ -100,7 +98,7 @@ void main() {
     if (hits_ground) {
       const vec3 p = o + D * d;
       const float mu_g = dot(normalize(p), s);
-      const vec3 E = order == 1 ? max(mu_g, 0.0) * lookupSunTransmittance(Rg, mu_g)
+      const vec3 E = params.order == 1 ? max(mu_g, 0.0) * lookupSunTransmittance(Rg, mu_g)
                                 : shIrradianceUp(previous_order, multipleScatteringUvFromHMuS(Rg, Rt, 0.0, mu_g, lut_size));
       L += T * atmosphere.ground_albedo.rgb / PI * E;
     }
@@ -108,7 +106,7 @@ void main() {
   }
 
   for (int k = 0; k < 10; ++k) {
-    const vec3 before = order == 1 ? vec3(0.0) : imageLoad(total, ivec3(texel, k)).rgb;
+    const vec3 before = params.order == 1 ? vec3(0.0) : imageLoad(total, ivec3(texel, k)).rgb;
     imageStore(total, ivec3(texel, k), vec4(before + c[k], 1.0));
     imageStore(order_out, ivec3(texel, k), vec4(c[k], 1.0));
   }

@@ -1,4 +1,5 @@
 #version 450 core
+#extension GL_GOOGLE_include_directive : enable
 // directional_ms_tail: the orders above the last explicit one (N) of directional_ms_lut, as a
 // geometric series with one ratio per channel for the whole atmosphere,
 //   q = sum_texels c^N_0 / sum_texels c^{N-1}_0   (c_0: the isotropic SH coefficient),
@@ -7,10 +8,11 @@
 // property; a per-texel ratio is not: in the Earth's shadow each order spreads further in, so
 // c^N / c^{N-1} there approaches 1 and overestimated the twilight sky several-fold (measured).
 // One workgroup: a shared-memory reduction, then every invocation updates its share of texels.
+#include "../contract/bindings.glsl"
 layout(local_size_x = 256) in;
-layout(binding = 0, rgba32f) uniform image2DArray total;
-layout(binding = 1, rgba32f) uniform readonly image2DArray last_order;      // c^N
-layout(binding = 2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
+layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
+layout(binding = IMAGE_OUT_1, rgba32f) uniform readonly image2DArray last_order;      // c^N
+layout(binding = IMAGE_IN_2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
 
 const float MAX_RATIO = 0.95;
 shared vec3 sum_last[256];

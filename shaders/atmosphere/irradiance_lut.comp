@@ -6,9 +6,9 @@
 // (sqrt_directions^2 of them), so E = pi * mean(L). The direct sun is not included (the ground
 // shader adds E_sun T_sun mu_s).
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 #include "model/lut_mapping.glsl"
@@ -18,10 +18,9 @@
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D irradiance_lut;
-layout(location = 0) uniform int ray_steps;
-layout(location = 1) uniform int sqrt_directions;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D irradiance_lut;
+#include "../contract/passes/irradiance_lut.glsl"
 
 void main() {
   const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -32,7 +31,7 @@ void main() {
   const float h = h_mu_s.x, mu_s = h_mu_s.y;
   const vec3 o = vec3(0.0, 0.0, Rg + h);
   const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
-  const int n = sqrt_directions;
+  const int n = params.sqrt_directions;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < n * n; ++i) {
     // Cosine-weighted: mu = sqrt(u), so pdf = mu / pi.
@@ -43,7 +42,7 @@ void main() {
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), mu);
     bool hits_ground;
     const float D = viewRayLength(Rg + h, h, mu, hits_ground);
-    sum += marchScattering(o, h, d, s, D, ray_steps).radiance;
+    sum += marchScattering(o, h, d, s, D, params.ray_steps).radiance;
   }
   imageStore(irradiance_lut, texel, vec4(PI * sum / float(n * n), 1.0));
 }

@@ -3,7 +3,7 @@
 //   SKY_MS_DIRECTIONAL 0: Hillaire 2020, isotropic: sigma_s(x) Psi(h, mu_s)
 //   SKY_MS_DIRECTIONAL 1: directional_ms_lut.comp: the SH of the radiance of all orders >= 1
 //                         arriving at the point, scattered towards the viewer by Funk-Hecke.
-// Needs bindings.glsl, atmosphere_params.glsl, medium.glsl, lut_mapping.glsl, sh_basis.glsl,
+// Needs contract/bindings.glsl, contract/atmosphere_block.glsl, medium.glsl, lut_mapping.glsl, sh_basis.glsl,
 // sh_source.glsl.
 #ifndef SKY_MS_DIRECTIONAL
 #define SKY_MS_DIRECTIONAL 0

@@ -9,17 +9,16 @@
 // Earth (f_ms <= 0.4), bounded (<= 64 L2) where a dense medium drives f_ms to 1.
 // Directions: 8 x 8 stratified over the sphere (uniform in cos theta and phi); 20 steps per ray.
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "model/lut_mapping.glsl"
 #include "transmittance_lookup.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D multiple_scattering_lut;
-layout(location = 0) uniform int ray_steps;
-layout(location = 1) uniform int sqrt_directions;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D multiple_scattering_lut;
+#include "../contract/passes/multiple_scattering_lut.glsl"
 
 const int SERIES_ORDERS = 64;
 
@@ -44,7 +43,7 @@ void main() {
   const float H_top = Rt - Rg;
 
   vec3 L2 = vec3(0.0), f_ms = vec3(0.0);
-  const int n = sqrt_directions;
+  const int n = params.sqrt_directions;
   for (int i = 0; i < n * n; ++i) {
     const float cos_t = 1.0 - 2.0 * (float(i / n) + 0.5) / float(n);
     const float phi = 2.0 * PI * (float(i % n) + 0.5) / float(n);
@@ -55,8 +54,8 @@ void main() {
     const bool hits_ground = t_ground >= 0.0;
     const float D = hits_ground ? t_ground : distanceToTopFromInside(r0, mu, h - H_top, Rt);
     vec3 T = vec3(1.0), L = vec3(0.0), F = vec3(0.0);
-    const float dt = D / float(ray_steps);
-    for (int k = 0; k < ray_steps; ++k) {
+    const float dt = D / float(params.ray_steps);
+    for (int k = 0; k < params.ray_steps; ++k) {
       const float t = (float(k) + 0.5) * dt;
       const vec3 p = o + t * d;
       const float r = length(p);

@@ -3,7 +3,7 @@
 // layer profiles (the ozone tent's 10/25/40 km), so every piece has a smooth integrand, and each
 // piece into `segments` equal parts with 8 nodes. 8-point Gauss-Legendre on exp(-x) over 6 scale
 // heights errs by < 1e-9 relative.
-// Needs atmosphere_params.glsl, medium.glsl, common/gauss_legendre.glsl.
+// Needs contract/atmosphere_block.glsl, medium.glsl, common/gauss_legendre.glsl.
 
 
 // Altitude at distance t along the ray (r0, h0, mu); no planet-scale cancellation:

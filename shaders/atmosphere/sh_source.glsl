@@ -4,7 +4,7 @@
 //   B_l(d) = sum_{k in band l} c_k Y_k(d)   (Funk-Hecke; lambda_i,l = phase_moments[l]).
 // And the irradiance on a horizontal plane from the same field, by the clamped-cosine factors
 // A_l = (pi, 2 pi / 3, pi / 4, 0) (Ramamoorthi & Hanrahan 2001) at the up direction.
-// Needs atmosphere_params.glsl, medium.glsl, sh_basis.glsl.
+// Needs contract/atmosphere_block.glsl, medium.glsl, sh_basis.glsl.
 
 // Local frame at planet-centred point p (radius r) with the sun s at cosine mu_s: z = up, x
 // towards the sun's azimuth (any horizontal axis when the sun is at the zenith or nadir, where the

@@ -9,6 +9,9 @@
 // With opaque geometry (SKY_OPAQUE 1: the demo terrain or a host's colour + depth), pixels whose
 // depth is not the far plane show the surface's radiance through the atmosphere in front of it:
 // from the aerial-perspective froxels, or with SKY_PER_PIXEL_MARCH by marching to the surface.
+// The pass then composites in place into the target that holds the surface's radiance: all of
+// the above is linear in it, L = L_surface A + B, so it writes B and A (dual-source blending,
+// dst = src0 + dst src1; A = 0 where the depth is empty).
 // With clouds (SKY_CLOUDS 1) the cloud target (L_c, T_c, cloud distance t_c from cloud_march)
 // is composited as L = L_behind T_c + AP(L_c) with AP(L_c) = T_atm(0, t_c) L_c + (1 - T_c) L_in(0, t_c)
 // (docs/clouds.md section 6): the atmosphere in front of the clouds is not hidden by them.
@@ -24,10 +27,10 @@
 #define SKY_CLOUDS 0
 #endif
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 #include "model/lut_mapping.glsl"
@@ -39,17 +42,15 @@
 #include "sky_view_lookup.glsl"
 #if SKY_OPAQUE || (SKY_CLOUDS && !SKY_PER_PIXEL_MARCH)
 #include "aerial_perspective_lookup.glsl"
-layout(location = 5) uniform float aerial_max_distance;
 #endif
 #if SKY_OPAQUE
-layout(binding = UNIT_SCENE_COLOR) uniform sampler2D scene_color;
 layout(binding = UNIT_DEPTH) uniform sampler2D scene_depth;
 #endif
 
 #if SKY_CLOUDS
 layout(binding = UNIT_CLOUD_LAYER) uniform sampler2D cloud_layer;
 layout(binding = UNIT_CLOUD_DISTANCE) uniform sampler2D cloud_distance;
-#include "../clouds/cloud_params.glsl"
+#include "../contract/cloud_block.glsl"
 #include "../clouds/cloud_density.glsl"
 #include "../clouds/cloud_phase.glsl"
 #include "../clouds/cloud_shell.glsl"
@@ -58,10 +59,11 @@ layout(binding = UNIT_CLOUD_DISTANCE) uniform sampler2D cloud_distance;
 #endif
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
-// Locations 3-5: 0, 10 and 11 are cloud_march.glsl's (included for the cloud shadows).
-layout(location = 3) uniform int march_steps;
-layout(location = 4) uniform int draw_sun_disc;
-layout(location = 0) out vec4 out_radiance;
+#include "../contract/passes/sky.glsl"
+layout(location = 0, index = 0) out vec4 out_radiance;
+#if SKY_OPAQUE
+layout(location = 0, index = 1) out vec4 out_surface_weight;  // A: what the surface's radiance is multiplied by
+#endif
 layout(location = 0) flat in vec3 sun_log_t_lower;  // sky.vert
 layout(location = 1) flat in vec3 sun_log_t_upper;
 layout(location = 2) flat in vec2 sun_mu_edges;
@@ -106,7 +108,9 @@ vec3 sunViewTransmittance(float mu) {
 }
 
 void main() {
-  const vec3 d = viewDirection(gl_FragCoord.xy);
+  const vec2 frag = gl_FragCoord.xy - view.viewport_origin;
+  const vec2 screen_uv = frag / view.viewport;
+  const vec3 d = viewDirection(frag);
   const vec3 s = view.sun_direction.xyz;
   const float R = atmosphere.bottom_radius, Rt = atmosphere.top_radius;
   const float H_top = Rt - R;
@@ -117,30 +121,30 @@ void main() {
 
 #if SKY_CLOUDS
   // The cloud target may be smaller (resolution_scale): bilinear at this pixel's centre.
-  const vec2 screen_uv = gl_FragCoord.xy / view.viewport;
   const vec4 cloud = textureLod(cloud_layer, screen_uv, 0.0);
   const float t_cloud = textureLod(cloud_distance, screen_uv, 0.0).r;
 #endif
   float t_surface = -1.0;  // distance to opaque geometry, -1 if none
-  vec3 surface = vec3(0.0);
+  vec3 surface_weight = vec3(0.0);  // A of L = L_surface A + B
 #if SKY_OPAQUE
   {
-    const ivec2 px = ivec2(gl_FragCoord.xy);
-    const float depth = texelFetch(scene_depth, px, 0).r;
-    if (depth < 1.0) {
-      t_surface = distanceFromDepth(depth, d);
-      surface = texelFetch(scene_color, px, 0).rgb;
+    const float depth = texelFetch(scene_depth, ivec2(gl_FragCoord.xy), 0).r;
+    if (depthHasGeometry(depth)) {
+      t_surface = distanceFromDepth(frag, depth);
 #if !SKY_PER_PIXEL_MARCH
-      const vec2 uv = gl_FragCoord.xy / view.viewport;
-      vec3 L = applyAerialPerspective(surface, uv, t_surface, aerial_max_distance);
+      // B = L_in(0, t), A = T(0, t) from the froxels.
+      vec3 L = applyAerialPerspective(vec3(0.0), screen_uv, t_surface, params.aerial_max_distance);
+      surface_weight = applyAerialPerspective(vec3(1.0), screen_uv, t_surface, params.aerial_max_distance) - L;
 #if SKY_CLOUDS
       // Froxel AP at the cloud distance: AP(L_c) - T_c L_in(0, t_c) = T L_c + (1 - T_c) L_in.
       if (cloud.a < 1.0) {
-        L = L * cloud.a + applyAerialPerspective(cloud.rgb, uv, t_cloud, aerial_max_distance) -
-            cloud.a * applyAerialPerspective(vec3(0.0), uv, t_cloud, aerial_max_distance);
+        L = L * cloud.a + applyAerialPerspective(cloud.rgb, screen_uv, t_cloud, params.aerial_max_distance) -
+            cloud.a * applyAerialPerspective(vec3(0.0), screen_uv, t_cloud, params.aerial_max_distance);
+        surface_weight *= cloud.a;
       }
 #endif
       out_radiance = vec4(L, 1.0);
+      out_surface_weight = vec4(surface_weight, 1.0);
       return;
 #endif
     }
@@ -175,7 +179,7 @@ void main() {
       D = max(t_surface - t_entry, 0.0);
       hits_ground = false;
     }
-    const MarchResult m = marchScattering(o, h0, d, s, D, march_steps);
+    const MarchResult m = marchScattering(o, h0, d, s, D, params.march_steps);
     radiance = m.radiance;
     transmittance = m.transmittance;
 #else
@@ -203,13 +207,13 @@ void main() {
       }
     }
 #endif
-    if (!hits_ground && draw_sun_disc != 0) radiance += sunViewTransmittance(d.z) * sunDisc(d, s);
+    if (!hits_ground && params.draw_sun_disc != 0) radiance += sunViewTransmittance(d.z) * sunDisc(d, s);
 #endif
   }
 #if SKY_PER_PIXEL_MARCH
   const vec3 inscatter = radiance;  // L_in(0, D), before the surface, ground or sun behind it
   if (t_surface >= 0.0) {
-    radiance += transmittance * surface;
+    surface_weight = transmittance;
   } else if (hits_ground) {
     const vec3 n = normalize(o + D * d);
     const float mu_g = dot(n, s);
@@ -223,7 +227,7 @@ void main() {
     const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) * T_cloud +
                    skyIrradiance(0.0, mu_g);
     radiance += transmittance * atmosphere.ground_albedo.rgb / PI * E;
-  } else if (draw_sun_disc != 0) {
+  } else if (params.draw_sun_disc != 0) {
     radiance += transmittance * sunDisc(d, s);
   }
 #endif
@@ -239,20 +243,21 @@ void main() {
     const vec3 T_front = lookupTransmittanceAlong(r0, mu, t, hits_ground);
     const vec3 L_front = inscatter * clamp((1.0 - T_front) / max(1.0 - transmittance, vec3(1e-6)), 0.0, 1.0);
     radiance = radiance * cloud.a + (1.0 - cloud.a) * L_front + T_front * cloud.rgb;
+    surface_weight *= cloud.a;
 #else
-    const vec2 uv = gl_FragCoord.xy / view.viewport;
-    if (t <= aerial_max_distance) {
+    const vec2 uv = screen_uv;
+    if (t <= params.aerial_max_distance) {
       // The froxels: AP(L_c) - T_c L_in(0, t) = T(0, t) L_c + (1 - T_c) L_in(0, t).
-      radiance = radiance * cloud.a + applyAerialPerspective(cloud.rgb, uv, t, aerial_max_distance) -
-                 cloud.a * applyAerialPerspective(vec3(0.0), uv, t, aerial_max_distance);
+      radiance = radiance * cloud.a + applyAerialPerspective(cloud.rgb, uv, t, params.aerial_max_distance) -
+                 cloud.a * applyAerialPerspective(vec3(0.0), uv, t, params.aerial_max_distance);
     } else {
       // Beyond the last slice D_a: the froxels up to D_a, then the rest of the sky-view LUT's
       // in-scattering split in proportion to extinction between D_a and the ray's end.
       const float D_end = viewRayLength(r0, h0, mu, hits_ground);
       const vec3 T_front = lookupTransmittanceAlong(r0, mu, t, hits_ground);
-      const vec3 T_a = lookupTransmittanceAlong(r0, mu, aerial_max_distance, hits_ground);
+      const vec3 T_a = lookupTransmittanceAlong(r0, mu, params.aerial_max_distance, hits_ground);
       const vec3 T_end = lookupTransmittanceAlong(r0, mu, D_end, hits_ground);
-      const vec3 L_a = applyAerialPerspective(vec3(0.0), uv, aerial_max_distance, aerial_max_distance);
+      const vec3 L_a = applyAerialPerspective(vec3(0.0), uv, params.aerial_max_distance, params.aerial_max_distance);
       const vec3 f = clamp((T_a - T_front) / max(T_a - T_end, vec3(1e-6)), 0.0, 1.0);
       const vec3 L_front = L_a + max(sky_view_radiance - L_a, vec3(0.0)) * f;
       radiance = radiance * cloud.a + (1.0 - cloud.a) * L_front + T_front * cloud.rgb;
@@ -261,4 +266,7 @@ void main() {
   }
 #endif
   out_radiance = vec4(radiance, 1.0);
+#if SKY_OPAQUE
+  out_surface_weight = vec4(surface_weight, 1.0);
+#endif
 }

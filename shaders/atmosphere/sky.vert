@@ -6,9 +6,9 @@
 // mu across the 0.53 deg disc except where the disc touches the horizon, whose part below it
 // shows the ground instead), so a sky pixel pays no transmittance fetch.
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/view.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "model/lut_mapping.glsl"
 #include "transmittance_lookup.glsl"
 

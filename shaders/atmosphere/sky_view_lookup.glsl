@@ -1,5 +1,5 @@
 // Lookup of the sky-view LUT for a view direction d in the camera's local frame (+Z up).
-// Needs bindings.glsl, atmosphere_params.glsl, lut_mapping.glsl, view.glsl.
+// Needs contract/bindings.glsl, contract/atmosphere_block.glsl, lut_mapping.glsl, view.glsl.
 layout(binding = UNIT_SKY_VIEW) uniform sampler2D sky_view_lut;
 
 vec3 lookupSkyView(vec3 d) {

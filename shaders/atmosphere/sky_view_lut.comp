@@ -9,10 +9,10 @@
 // belongs here: the sky pass then costs one LUT fetch per pixel (on llvmpipe, which executes both
 // sides of a branch, the ground's four fetches cost as much as the sky itself).
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
 #include "model/lut_mapping.glsl"
@@ -22,10 +22,10 @@
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D sky_view_lut;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D sky_view_lut;
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
-layout(location = 0) uniform int ray_steps;
+#include "../contract/passes/sky_view_lut.glsl"
 
 void main() {
   const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -43,7 +43,7 @@ void main() {
   const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
   bool hits_ground;
   const float D = viewRayLength(r0, h0, mu, hits_ground);
-  const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, ray_steps);
+  const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, params.ray_steps);
   vec3 radiance = m.radiance;
   if (hits_ground) {
     // L_ground = rho / pi (E_sun T_sun(mu_g) max(mu_g, 0) + E_sky(0, mu_g)), mu_g the sun's

@@ -1,4 +1,4 @@
-// Lookups in the transmittance LUT. Needs bindings.glsl, atmosphere_params.glsl, lut_mapping.glsl.
+// Lookups in the transmittance LUT. Needs contract/bindings.glsl, contract/atmosphere_block.glsl, lut_mapping.glsl.
 // All LUT lookups use textureLod(.., 0): the LUTs have one level, and implicit derivatives cost
 // a fragment shader (on llvmpipe notably) for nothing.
 layout(binding = UNIT_TRANSMITTANCE) uniform sampler2D transmittance_lut;

@@ -3,16 +3,17 @@
 // transmittance_lut: T(r, mu) to the top of the atmosphere for rays that do not hit the ground,
 // in Bruneton's (r, mu) mapping (lut_mapping.glsl) with texel centres at the domain ends.
 // RGBA32F: rgb = transmittance at (680, 550, 440) nm, a = unused (1).
+#include "../contract/bindings.glsl"
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "optical_depth.glsl"
 #include "model/lut_mapping.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D transmittance_lut;
-layout(location = 0) uniform int segments;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D transmittance_lut;
+#include "../contract/passes/transmittance_lut.glsl"
 
 void main() {
   const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -26,5 +27,5 @@ void main() {
   const float rho = sqrt(max((Rt - Rg) * (Rt + Rg), 0.0)) * unitFromTexelCoord(uv.y, float(size.y));
   const float h = rho * rho / (r + Rg);
   const float d = lutDistanceToTop(Rt, r, mu);
-  imageStore(transmittance_lut, texel, vec4(exp(-opticalDepth(r, h, mu, d, segments)), 1.0));
+  imageStore(transmittance_lut, texel, vec4(exp(-opticalDepth(r, h, mu, d, params.segments)), 1.0));
 }

@@ -3,13 +3,13 @@
 // cloud_march (fragment): one cloud-target pixel per fragment, the march of cloud_march.glsl.
 // Out 0: (L_c, T_c); out 1: the transmittance-weighted cloud distance (m).
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "../atmosphere/atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
-#include "cloud_params.glsl"
+#include "../contract/cloud_block.glsl"
 #include "cloud_density.glsl"
 #include "cloud_phase.glsl"
 #include "cloud_shell.glsl"

@@ -41,7 +41,7 @@ const float CLOUD_MIN_TRANSMITTANCE = 1e-4;  // below it the rest of the ray add
 #define CLOUD_SHADOW_MAP 0  // 1: sun optical depth from cloud_shadow_map (light march outside it)
 #endif
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D cloud_irradiance_lut;
-layout(location = 0) uniform ivec2 cloud_target_size;  // pixels of the cloud target
+#include "../contract/passes/cloud_sampling.glsl"
 #include "cloud_jitter.glsl"
 #if CLOUD_OPAQUE
 layout(binding = UNIT_DEPTH) uniform sampler2D cloud_scene_depth;
@@ -264,13 +264,15 @@ CloudSample marchClouds(vec3 d, vec3 s, float t_max) {
 CloudSample marchCloudPixel(vec2 frag) {
   const vec2 pixel = cloudMarchedPixel(frag);
   cloud_step_fraction = cloudStepFraction(pixel);
-  const vec2 full = pixel / vec2(cloud_block.zw) * view.viewport;
+  const vec2 full = pixel / vec2(sampling.block.zw) * view.viewport;
   const vec3 d = viewDirection(full);
   float t_max = 1e30;
 #if CLOUD_OPAQUE
+  // The depth texture covers the viewport's target: its texel at the viewport's origin plus full.
   const ivec2 depth_size = textureSize(cloud_scene_depth, 0);
-  const float depth = texelFetch(cloud_scene_depth, clamp(ivec2(full), ivec2(0), depth_size - 1), 0).r;
-  if (depth < 1.0) t_max = distanceFromDepth(depth, d);
+  const ivec2 texel = clamp(ivec2(full + view.viewport_origin), ivec2(0), depth_size - 1);
+  const float depth = texelFetch(cloud_scene_depth, texel, 0).r;
+  if (depthHasGeometry(depth)) t_max = distanceFromDepth(full, depth);
 #endif
   return marchClouds(d, view.sun_direction.xyz, t_max);
 }

@@ -8,23 +8,24 @@
 #ifndef CLOUD_NOISE_VOLUME
 #define CLOUD_NOISE_VOLUME 0
 #endif
+#include "../contract/bindings.glsl"
 #include "cloud_hash.glsl"
 #include "cloud_noise_functions.glsl"
 
-layout(location = 0) uniform uint seed;
+#include "../contract/passes/cloud_noise.glsl"
 
 #if CLOUD_NOISE_VOLUME == 2
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rg16f) uniform writeonly image2D volume;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rg16f) uniform writeonly image2D volume;
 #else
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
-layout(binding = 0, r16f) uniform writeonly image3D volume;
+layout(local_size_x = GROUP_SIZE_3D, local_size_y = GROUP_SIZE_3D, local_size_z = GROUP_SIZE_3D) in;
+layout(binding = IMAGE_OUT_0, r16f) uniform writeonly image3D volume;
 #endif
 
 // B(x) = saturate(remap(pw, lf - 1, 1, 0, 1)), pw = saturate(remap(p01, w4 - 1, 1, 0, 1)):
 // Perlin-Worley base shape eroded by a low-frequency Worley fBm.
 float baseNoise(vec3 x) {
-  const uvec3 perlin_seed = seedOffset(seed, S_PERLIN), worley_seed = seedOffset(seed, S_WORLEY);
+  const uvec3 perlin_seed = seedOffset(params.seed, S_PERLIN), worley_seed = seedOffset(params.seed, S_WORLEY);
   float p;
   PERLIN_FBM(p, 4.0 * x, 4, 5, perlin_seed)
   const float p01 = saturate(0.5 + 0.5 * p);
@@ -44,7 +45,7 @@ float baseNoise(vec3 x) {
 
 // D(x) = 0.625 wfbm(x, 2) + 0.25 wfbm(x, 4) + 0.125 wfbm(x, 8).
 float detailNoise(vec3 x) {
-  const uvec3 worley_seed = seedOffset(seed, S_WORLEY);
+  const uvec3 worley_seed = seedOffset(params.seed, S_WORLEY);
   // The three fBms share octaves: 5 distinct Worley frequencies (see baseNoise).
   const float w_2 = worley(2.0 * x, 2, worley_seed), w_4 = worley(4.0 * x, 4, worley_seed);
   const float w_8 = worley(8.0 * x, 8, worley_seed), w_16 = worley(16.0 * x, 16, worley_seed);
@@ -56,7 +57,7 @@ float detailNoise(vec3 x) {
 // psi(x, y) = pfbm((4x, 4y, 0.5), 4, 3): the stream function whose curl distorts the detail.
 float streamFunction(vec2 xy) {
   float psi;
-  PERLIN_FBM(psi, vec3(4.0 * xy, 0.5), 4, 3, seedOffset(seed, S_CURL))
+  PERLIN_FBM(psi, vec3(4.0 * xy, 0.5), 4, 3, seedOffset(params.seed, S_CURL))
   return psi;
 }
 

@@ -1,5 +1,5 @@
 // Cloud phase functions (sr^-1), nu = cos of the scattering angle (1 forward). Needs
-// cloud_params.glsl and constants.glsl. The HG denominator 1 + g^2 - 2 g nu is written as
+// contract/cloud_block.glsl and constants.glsl. The HG denominator 1 + g^2 - 2 g nu is written as
 // (1 - g)^2 + 2 g (1 - nu) so |g| -> 1 at nu = 1 does not cancel (|g| = 0.9999 peaks at ~1.6e7).
 
 float cloudHg(float g, float nu) {

@@ -9,12 +9,12 @@
 //    CLEAR_DISTANCE where they are clear) sat last frame at x + (q0 - q0_prev), 0): the field
 //    moves by its origin q0 = offset_m + wind_mps time_s (docs/clouds.md section 1: q = p.xy + q0).
 //    Projected through the previous camera it gives the history's position; off its image or
-//    behind it, no history. A frame where nothing moved (motion.z = 1) reads p itself.
+//    behind it, no history. A frame where nothing moved (params.motion.z = 1) reads p itself.
 // 2. Reject and clamp (only where something moved): the 3x3 fresh samples around p's block
 //    bound what p can be now; the history's (L_c, T_c) is clamped to their min/max box, and a
 //    cloudy history whose distance lies outside [t_min / 1.5, 1.5 t_max] of the cloudy fresh
 //    samples (a disocclusion: it was another cloud) is dropped.
-// 3. Blend: with n history samples (capped at motion.w), a pixel marched this frame becomes the
+// 3. Blend: with n history samples (capped at params.motion.w), a pixel marched this frame becomes the
 //    running mean (n h + f) / (n + 1) with n + 1 samples, so on a static camera every pixel is
 //    the mean of its own fresh samples; a pixel not marched keeps its history, or, with none,
 //    the samples around it (n = 0): on a still camera its 3x3 neighbours that hold samples, else
@@ -24,20 +24,12 @@
 #include "../common/constants.glsl"
 #include "../common/view.glsl"
 
-#define UNIT_CLOUD_FRESH_LAYER 21     // engine/src/clouds/cloud_sampling.h
-#define UNIT_CLOUD_FRESH_DISTANCE 22
-#define UNIT_CLOUD_HISTORY_LAYER 23
-#define UNIT_CLOUD_HISTORY_AUX 24
 layout(binding = UNIT_CLOUD_FRESH_LAYER) uniform sampler2D fresh_layer;        // march target (L_c, T_c)
 layout(binding = UNIT_CLOUD_FRESH_DISTANCE) uniform sampler2D fresh_distance;  // march target t_c
 layout(binding = UNIT_CLOUD_HISTORY_LAYER) uniform sampler2D history_layer;    // last frame (L_c, T_c)
 layout(binding = UNIT_CLOUD_HISTORY_AUX) uniform sampler2D history_aux;        // last frame (t_c, n)
 
-layout(location = 0) uniform ivec4 block;        // xy: o; z: b; w: 1 when the history is valid
-layout(location = 1) uniform vec4 prev_right;    // previous camera: right, tan(fov / 2)
-layout(location = 2) uniform vec4 prev_up;       // up, camera altitude (m)
-layout(location = 3) uniform vec4 prev_forward;  // forward, sun azimuth (rad, equirect)
-layout(location = 4) uniform vec4 motion;        // xy: q0 - q0_prev (m); z: 1 if nothing moved; w: max n
+#include "../contract/passes/cloud_reprojection.glsl"
 
 layout(location = 0) out vec4 out_layer;
 layout(location = 1) out vec2 out_aux;
@@ -46,22 +38,21 @@ const float CLEAR_DISTANCE = 30e3;        // m: reprojection depth of clear pixe
 const float CLOUDY = 0.999;               // T_c below it: the sample has cloud
 const float DISTANCE_TOLERANCE = 1.5;     // history distance within [t_min / 1.5, 1.5 t_max]
 
-// Pixel coordinates (gl_FragCoord convention, image pixels) of direction d in the previous
-// camera; false behind it. Inverse of viewDirection (common/view.glsl) with the previous basis.
-bool previousImagePixel(vec3 d, out vec2 frag) {
+// Pixel coordinates (gl_FragCoord convention, viewport pixels) of the point x (this frame's
+// local frame) in the previous image; false behind the previous camera. The inverse of
+// viewDirection (common/view.glsl) for the previous view.
+bool previousImagePixel(vec3 x, out vec2 frag) {
   const vec2 size = view.viewport;
 #if SKY_EQUIRECT
-  const float phi = atan(d.y, d.x) - prev_forward.w;
+  const vec3 d = normalize(x - params.previous_camera.xyz);
+  const float phi = atan(d.y, d.x) - params.previous_camera.w;
   const float theta = acos(clamp(d.z, -1.0, 1.0));
   frag = vec2(fract(phi / (2.0 * PI)) * size.x, size.y - theta / PI * size.y);
   return true;
 #else
-  const float z = dot(d, prev_forward.xyz);
-  if (z <= 1e-6) return false;
-  const float aspect = size.x / size.y;
-  const float x = dot(d, prev_right.xyz) / z / (prev_right.w * aspect);  // 2 frag.x / W - 1
-  const float y = dot(d, prev_up.xyz) / z / prev_right.w;                // 1 - 2 row / H
-  frag = vec2(0.5 * (x + 1.0) * size.x, 0.5 * (1.0 + y) * size.y);
+  const vec4 clip = params.previous_local_to_clip * vec4(x, 1.0);
+  if (clip.w <= 1e-6) return false;
+  frag = (0.5 * clip.xy / clip.w + 0.5) * size;
   return true;
 #endif
 }
@@ -69,7 +60,7 @@ bool previousImagePixel(vec3 d, out vec2 frag) {
 // Step 3 for a pixel with history (h, (t_h, n)): the running mean where it was marched (its
 // fresh sample at `cell`), the history elsewhere.
 void blend(bool marched, ivec2 cell, vec4 h, vec2 h_aux) {
-  const float n = min(h_aux.y, motion.w);
+  const float n = min(h_aux.y, params.motion.w);
   if (!marched) {
     out_layer = h;
     out_aux = vec2(h_aux.x, n);
@@ -86,10 +77,10 @@ void main() {
   const ivec2 p = ivec2(gl_FragCoord.xy);
   const ivec2 full_size = textureSize(history_layer, 0);
   const ivec2 low_size = textureSize(fresh_layer, 0);
-  const int b = block.z;
+  const int b = params.block.z;
   const ivec2 cell = p / b;
-  const bool marched = all(equal(p - cell * b, block.xy));
-  const bool still = block.w != 0 && motion.z > 0.5;
+  const bool marched = all(equal(p - cell * b, params.block.xy));
+  const bool still = params.block.w != 0 && params.motion.z > 0.5;
 
   // Still camera, pixel with samples: its own history, no neighbourhood (the common case).
   if (still) {
@@ -122,14 +113,16 @@ void main() {
 
   vec4 h = vec4(0.0);
   vec2 h_aux = vec2(0.0);
-  bool valid = block.w != 0 && !still;  // a still pixel here has no samples yet
+  bool valid = params.block.w != 0 && !still;  // a still pixel here has no samples yet
   if (valid) {
     const vec2 image = (vec2(p) + 0.5) / vec2(full_size) * view.viewport;
     const vec3 d = viewDirection(image);
     const float t_r = w_sum > 0.0 ? t_near : CLEAR_DISTANCE;
-    const vec3 x_prev = vec3(0.0, 0.0, view.camera_altitude) + t_r * d + vec3(motion.xy, 0.0);
+    // The same cloud material a frame ago: its field coordinate q = p + q0 is fixed, so it sat at
+    // p + (q0 - q0_prev) (motion.xy, in this frame's local axes).
+    const vec3 x_prev = vec3(0.0, 0.0, view.camera_altitude) + t_r * d + vec3(params.motion.xy, 0.0);
     vec2 prev_image;
-    valid = previousImagePixel(normalize(x_prev - vec3(0.0, 0.0, prev_up.w)), prev_image);
+    valid = previousImagePixel(x_prev, prev_image);
     const vec2 prev_pixel = prev_image / view.viewport * vec2(full_size);
     valid = valid && all(greaterThanEqual(prev_pixel, vec2(0.0))) && all(lessThan(prev_pixel, vec2(full_size)));
     if (valid) {
@@ -166,7 +159,7 @@ void main() {
         const ivec2 q_cell = q / b;
         vec4 v;
         float t;
-        if (all(equal(q - q_cell * b, block.xy))) {
+        if (all(equal(q - q_cell * b, params.block.xy))) {
           v = texelFetch(fresh_layer, q_cell, 0);
           t = texelFetch(fresh_distance, q_cell, 0).r;
         } else {
@@ -188,7 +181,7 @@ void main() {
     }
   }
   // Otherwise the fresh samples, whose centres lie at b cell + o + 0.5, bilinearly.
-  const vec2 uv = ((vec2(p) - vec2(block.xy)) / float(b) + 0.5) / vec2(low_size);
+  const vec2 uv = ((vec2(p) - vec2(params.block.xy)) / float(b) + 0.5) / vec2(low_size);
   out_layer = textureLod(fresh_layer, uv, 0.0);
   out_aux = vec2(t_near, 0.0);
 }

@@ -11,17 +11,17 @@
 //                   midpoint samples per slice interval.
 // cloud_march.glsl (CLOUD_SHADOW_MAP 1) reads tau at a sample by its (x, y, lambda).
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
-#include "../atmosphere/atmosphere_params.glsl"
-#include "cloud_params.glsl"
+#include "../contract/atmosphere_block.glsl"
+#include "../contract/cloud_block.glsl"
 #include "cloud_density.glsl"
 #include "cloud_shell.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, r32f) uniform writeonly image3D shadow_depth;
-layout(binding = 1, rg32f) uniform writeonly image2D shadow_range;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, r32f) uniform writeonly image3D shadow_depth;
+layout(binding = IMAGE_OUT_1, rg32f) uniform writeonly image2D shadow_range;
 
 // Altitude at distance t from a point at altitude h along cosine mu (stable: no r^2 - R^2 by
 // cancellation).

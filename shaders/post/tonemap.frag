@@ -4,13 +4,12 @@
 // nm; spectral_to_srgb (computed on the CPU from the CIE 1931 functions) turns them into linear
 // sRGB scaled so that Y is luminance in cd m^-2. Exposure, then the ACES fit (Narkowicz 2015),
 // then the sRGB transfer function. Only here does the image leave physical units.
-#include "../common/bindings.glsl"
+#include "../common/constants.glsl"
+#include "../contract/bindings.glsl"
+#include "../common/view.glsl"
 layout(binding = UNIT_RADIANCE) uniform sampler2D radiance;
 
-layout(std140, binding = 2) uniform PostBlock {
-  mat3 spectral_to_srgb;
-  float exposure;
-} post;
+#include "../contract/post_block.glsl"
 
 layout(location = 0) out vec4 out_color;
 
@@ -23,7 +22,8 @@ vec3 srgbEncode(vec3 c) {
 }
 
 void main() {
-  const vec3 L = texelFetch(radiance, ivec2(gl_FragCoord.xy), 0).rgb;
+  // The tone-mapped target starts at the viewport's origin of the colour it reads.
+  const vec3 L = texelFetch(radiance, ivec2(gl_FragCoord.xy + view.viewport_origin), 0).rgb;
   const vec3 rgb = max(post.spectral_to_srgb * L, vec3(0.0)) * post.exposure;
   out_color = vec4(srgbEncode(acesFit(rgb)), 1.0);
 }

@@ -10,14 +10,14 @@
 #define TERRAIN_CLOUDS 0
 #endif
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/view.glsl"
-#include "../atmosphere/atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
 #if TERRAIN_CLOUDS
 #include "../common/ray_sphere.glsl"
-#include "../clouds/cloud_params.glsl"
+#include "../contract/cloud_block.glsl"
 #include "../clouds/cloud_density.glsl"
 #include "../clouds/cloud_phase.glsl"
 #include "../clouds/cloud_shell.glsl"
@@ -26,7 +26,7 @@
 #endif
 
 layout(binding = UNIT_IRRADIANCE) uniform sampler2D irradiance_lut;
-layout(location = 3) uniform vec3 albedo;
+#include "../contract/passes/terrain.glsl"
 layout(location = 0) in vec3 world_position;
 layout(location = 1) in vec3 world_normal;
 layout(location = 0) out vec4 out_radiance;
@@ -54,5 +54,5 @@ void main() {
 #endif
   const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, h, mu_s, vec2(textureSize(irradiance_lut, 0)));
   const vec3 sky = textureLod(irradiance_lut, uv, 0.0).rgb * 0.5 * (1.0 + dot(n, up));
-  out_radiance = vec4(albedo / PI * (direct + sky), 1.0);
+  out_radiance = vec4(params.albedo.rgb / PI * (direct + sky), 1.0);
 }

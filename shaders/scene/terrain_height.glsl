@@ -1,5 +1,5 @@
-// The demo terrain's height field (m) over the world plane (origin on the ground below the
-// camera): a few rotated sine octaves, smooth and repeatable, up to ~height_scale.
+// The demo terrain's height field (m) over the world plane (the world frame's x, y): a few
+// rotated sine octaves, smooth and repeatable, up to ~height_scale.
 float terrainHeight(vec2 p, float height_scale) {
   float h = 0.0, amplitude = 0.5, frequency = 1.0 / 9000.0;
   mat2 rot = mat2(0.8, 0.6, -0.6, 0.8);

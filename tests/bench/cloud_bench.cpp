@@ -68,7 +68,7 @@ Scene rowScene(const CloudRow& row, int width, int height) {
   return s;
 }
 
-bool perFrameCloudPass(const std::string& name) {
+bool perFrameCloudPass(std::string_view name) {
   return name.rfind("cloud_", 0) == 0 && name != "cloud_noise" && name != "cloud_weather";
 }
 

@@ -40,6 +40,7 @@
 #include "sky/context.h"
 #include "sky/frame_plan.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace {
 
@@ -225,22 +226,22 @@ sky::Scene timingScene(const Row& row) {
 }
 
 // Which passes of a frame rebuild the atmosphere LUTs, which the per-view LUTs and which draw the
-// sky, from the planner itself: a pass that drops out of the plan once the atmosphere LUTs are
-// cached is an atmosphere LUT; one that drops out once the sky-view LUT is cached too is per-view;
-// what remains runs every frame. (Pass names the engine adds later are classified the same way.)
+// sky, from the planner itself: the passes scheduled on an atmosphere change are the atmosphere
+// LUTs, those on a sky-view change per-view, the rest run every frame. (Passes the engine adds
+// later are classified the same way.)
 struct PassGroups {
-  std::set<std::string> lut, view, sky;
+  std::set<std::string, std::less<>> lut, view, sky;
 };
 
 PassGroups classifyPasses(const sky::Scene& s) {
-  const sky::FramePlan none = sky::planFrame(s, {}, {60e3, false, false});
-  const sky::FramePlan luts = sky::planFrame(s, {}, {60e3, true, false});
-  const sky::FramePlan all = sky::planFrame(s, {}, {60e3, true, true});
   PassGroups g;
-  for (const sky::PlannedPass& p : none.passes) {
-    if (all.has(p.name)) g.sky.insert(p.name);
-    else if (luts.has(p.name)) g.view.insert(p.name);
-    else g.lut.insert(p.name);
+  for (const sky::PlannedPass& p : sky::planFrame(s, {}).passes) {
+    switch (p.schedule) {
+      case sky::PassSchedule::AtmosphereChange: g.lut.insert(p.name); break;
+      case sky::PassSchedule::SkyViewChange: g.view.insert(p.name); break;
+      case sky::PassSchedule::CloudSeedChange:
+      case sky::PassSchedule::EveryFrame: g.sky.insert(p.name); break;
+    }
   }
   return g;
 }
@@ -266,19 +267,19 @@ void timeRow(sky::Renderer& renderer, Result& res, int frames) {
   renderer.setScene(s);
   // Warm-up: shader compilation, target and LUT allocation; llvmpipe's first timer query after
   // a context is created is also unreliable (docs/llvmpipe.md).
-  renderer.invalidateLuts();
+  sky::testing::invalidateLuts(renderer);
   renderer.renderFrame();
   std::vector<double> lut, view, sky, total, steady, lut_gpu, view_gpu, sky_gpu;
   std::map<std::string, std::vector<double>> per_pass;
   for (int f = 0; f < frames; ++f) {
-    renderer.invalidateLuts();
+    sky::testing::invalidateLuts(renderer);
     double l = 0, v = 0, k = 0, lg = 0, vg = 0, kg = 0;
     for (const sky::PassTime& t : renderer.renderFrame()) {
-      per_pass[t.name].push_back(t.cpu_ms);
+      per_pass[std::string(t.name)].push_back(t.cpu_ms);
       if (groups.lut.count(t.name)) l += t.cpu_ms, lg += t.gpu_ms;
       else if (groups.view.count(t.name)) v += t.cpu_ms, vg += t.gpu_ms;
       else if (groups.sky.count(t.name)) k += t.cpu_ms, kg += t.gpu_ms;
-      else throw std::logic_error("pass " + t.name + " ran but is not in the plan of an uncached frame");
+      else throw std::logic_error("pass " + std::string(t.name) + " ran but is not in the plan of an uncached frame");
     }
     lut.push_back(l), view.push_back(v), sky.push_back(k);
     total.push_back(l + v + k), steady.push_back(v + k);

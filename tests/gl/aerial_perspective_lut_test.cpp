@@ -16,7 +16,9 @@
 #include "reference_queries.h"
 #include "reference/geometry.h"
 #include "reference/transmittance.h"
+#include "frame/view_params.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -43,7 +45,7 @@ struct HostSurface {
 };
 
 TEST_F(AerialPerspectiveLutTest, InScatteringInFrontOfASurfaceMatchesTheReference) {
-  const ref::Atmosphere atm = loadChannelAtmosphere("earth", "");
+  const model::Atmosphere atm = loadChannelAtmosphere("earth", "");
   const AerialCase ac;
   Scene s;
   s.width = 33;
@@ -55,7 +57,6 @@ TEST_F(AerialPerspectiveLutTest, InScatteringInFrontOfASurfaceMatchesTheReferenc
   s.sun.azimuth_deg = ac.sun_azimuth_deg;
   Renderer r(glContext());
   r.setScene(s);
-  const CameraMatrices cam = r.camera();
   const std::vector<double>& distances = kAerialDistances;
   const double view_zenith = (90.0 - s.camera.pitch_deg) * kDeg;
   const double r0 = atm.bottom_radius_m + s.camera.altitude_m;
@@ -64,11 +65,12 @@ TEST_F(AerialPerspectiveLutTest, InScatteringInFrontOfASurfaceMatchesTheReferenc
   const auto ref_radiance = referenceRadiance(atm, queries, "aerial-perspective-earth");
   for (size_t k = 0; k < 3; ++k) {
     const double t = distances[k];
-    HostSurface surface(s.width, s.height, t, cam.near_m, cam.far_m);
-    r.setHostTargets({surface.color.id(), surface.depth.id()});
-    r.setScene(s);
+    // The host's geometry at distance t, made with the scene view's projection.
+    HostSurface surface(s.width, s.height, t, kSceneNearM, kSceneFarM);
+    View v = r.sceneView();
+    v.host = {surface.color.id(), surface.depth.id()};
+    r.render(v);
     ASSERT_TRUE(r.plan().has("aerial_perspective_lut"));
-    r.renderFrame();
     const Image img = r.readRadiance();
     // Reference along the centre pixel's ray (the camera axis).
     const auto& L0 = ref_radiance[0];
@@ -96,7 +98,7 @@ TEST_F(AerialPerspectiveLutTest, NoOpaqueGeometryPlansAndAllocatesNoVolume) {
   r.renderFrame();
   EXPECT_FALSE(r.plan().has("aerial_perspective_lut"));
   EXPECT_FALSE(r.plan().has("terrain"));
-  for (const std::string& t : r.allocatedTextures()) EXPECT_NE(t, "aerial_perspective_lut");
+  for (const std::string& t : sky::testing::allocatedTextures(r)) EXPECT_NE(t, "aerial_perspective_lut");
   s.terrain.enabled = true;
   r.setScene(s);
   EXPECT_TRUE(r.plan().has("terrain"));

@@ -11,6 +11,7 @@
 #include "gl_test_env.h"
 #include "reference/atmosphere.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -168,7 +169,7 @@ TEST_F(BruteForceSkyTest, PlanHoldsOnlyWhatTheOutputNeeds) {
   s.height = 8;
   r.setScene(s, OutputRequest{false});
   r.renderFrame();
-  EXPECT_EQ(r.allocatedTextures(), std::vector<std::string>{"radiance"});
+  EXPECT_EQ(sky::testing::allocatedTextures(r), std::vector<std::string>{"radiance"});
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "reference/cloud_noise.h"
 #include "sky/image.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -56,7 +57,7 @@ struct VolumeDiff {
 // functions (float against double); the GPU stores 16F, which rounds by at most 2^-11 relative
 // (2^-25 absolute below 2^-14).
 template <typename At>
-VolumeDiff compareVolume(const VolumeImage& gpu, int channels, At ref_at) {
+VolumeDiff compareVolume(const sky::testing::VolumeImage& gpu, int channels, At ref_at) {
   VolumeDiff d;
   for (int z = 0; z < gpu.depth; ++z) {
     for (int y = 0; y < gpu.height; ++y) {
@@ -87,10 +88,10 @@ TEST_F(CloudMarchReferenceTest, NoiseVolumesMatchTheCpuBakeTexelByTexel) {
     const char* name;
     VolumeDiff diff;
   };
-  const VolumeImage base = renderer().readCloudVolume("cloud_base_noise");
-  const VolumeImage detail = renderer().readCloudVolume("cloud_detail_noise");
-  const VolumeImage curl = renderer().readCloudVolume("cloud_curl_noise");
-  const VolumeImage weather = renderer().readCloudVolume("cloud_weather");
+  const sky::testing::VolumeImage base = sky::testing::readCloudVolume(renderer(), "cloud_base_noise");
+  const sky::testing::VolumeImage detail = sky::testing::readCloudVolume(renderer(), "cloud_detail_noise");
+  const sky::testing::VolumeImage curl = sky::testing::readCloudVolume(renderer(), "cloud_curl_noise");
+  const sky::testing::VolumeImage weather = sky::testing::readCloudVolume(renderer(), "cloud_weather");
   ASSERT_EQ(base.width, cpu.base.n);
   ASSERT_EQ(detail.width, cpu.detail.n);
   ASSERT_EQ(curl.width, cpu.curl.n);

@@ -15,6 +15,7 @@
 #include "cloud_test_scene.h"
 #include "gl_test_env.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -91,7 +92,7 @@ TEST_F(CloudNoiseTest, NoCloudsPlansNoCloudPassAndAllocatesNoCloudTexture) {
   r.setScene(s);
   r.renderFrame();
   for (const PlannedPass& p : r.plan().passes) EXPECT_EQ(p.name.rfind("cloud", 0), std::string::npos) << p.name;
-  for (const std::string& t : r.allocatedTextures()) EXPECT_EQ(t.rfind("cloud", 0), std::string::npos) << t;
+  for (const std::string& t : sky::testing::allocatedTextures(r)) EXPECT_EQ(t.rfind("cloud", 0), std::string::npos) << t;
   EXPECT_THROW(r.readCloudLayer(), std::logic_error);
 }
 
@@ -101,28 +102,28 @@ TEST_F(CloudNoiseTest, VolumesAreBuiltOncePerSeedAndMatchTheContract) {
   ASSERT_TRUE(r.plan().has("cloud_noise"));
   ASSERT_TRUE(r.plan().has("cloud_weather"));
   const auto start = std::chrono::steady_clock::now();
-  for (const PassTime& t : r.renderFrame()) std::printf("  first frame: %-24s %8.1f ms\n", t.name.c_str(), t.cpu_ms);
+  for (const PassTime& t : r.renderFrame()) std::printf("  first frame: %-24s %8.1f ms\n", std::string(t.name).c_str(), t.cpu_ms);
   std::printf("first cloud frame: %.0f ms\n",
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   for (const char* name : {"cloud_base_noise", "cloud_detail_noise", "cloud_curl_noise", "cloud_weather", "cloud_layer"}) {
-    const auto names = r.allocatedTextures();
+    const auto names = sky::testing::allocatedTextures(r);
     EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
   }
   // Nothing changed, or only fields the volumes do not depend on: no regeneration.
   r.renderFrame();
-  EXPECT_FALSE(r.plan().has("cloud_noise"));
-  EXPECT_FALSE(r.plan().has("cloud_weather"));
-  EXPECT_TRUE(r.plan().has("cloud_march"));
+  EXPECT_FALSE(passDue(r, "cloud_noise"));
+  EXPECT_FALSE(passDue(r, "cloud_weather"));
+  EXPECT_TRUE(passDue(r, "cloud_march"));
   Scene changed = noiseScene(7);
   changed.clouds.coverage = 0.3;
   changed.clouds.time_s = 100;
   r.setScene(changed);
-  EXPECT_FALSE(r.plan().has("cloud_noise"));
+  EXPECT_FALSE(passDue(r, "cloud_noise"));
   r.renderFrame();
-  EXPECT_FALSE(r.plan().has("cloud_noise"));
+  EXPECT_FALSE(passDue(r, "cloud_noise"));
 
   // Ranges.
-  const VolumeImage base = r.readCloudVolume("cloud_base_noise");
+  const sky::testing::VolumeImage base = sky::testing::readCloudVolume(r, "cloud_base_noise");
   ASSERT_EQ(base.width, 128);
   ASSERT_EQ(base.depth, 128);
   const auto [bmin, bmax] = std::minmax_element(base.texels.begin(), base.texels.end());
@@ -132,7 +133,7 @@ TEST_F(CloudNoiseTest, VolumesAreBuiltOncePerSeedAndMatchTheContract) {
   // B = saturate(remap(pw, lf - 1, 1, 0, 1)) >= (1 - lf) / (2 - lf): the contract's base shape
   // lies in about [0.5, 1] (measured [0.536, 0.914] for seed 7); coverage remaps it.
   EXPECT_GT(*bmax - *bmin, 0.2f);
-  const VolumeImage weather = r.readCloudVolume("cloud_weather");
+  const sky::testing::VolumeImage weather = sky::testing::readCloudVolume(r, "cloud_weather");
   for (size_t i = 0; i < weather.texels.size(); ++i) {
     if (i % 4 == 3) {
       ASSERT_EQ(weather.texels[i], 0.0f);
@@ -140,7 +141,7 @@ TEST_F(CloudNoiseTest, VolumesAreBuiltOncePerSeedAndMatchTheContract) {
       ASSERT_TRUE(weather.texels[i] >= 0.0f && weather.texels[i] <= 1.0f) << i;
     }
   }
-  const VolumeImage curl = r.readCloudVolume("cloud_curl_noise");
+  const sky::testing::VolumeImage curl = sky::testing::readCloudVolume(r, "cloud_curl_noise");
   for (float v : curl.texels) ASSERT_TRUE(std::isfinite(v));
 
   // Texels against the formulas (16F: relative 2^-11, plus float evaluation).
@@ -150,7 +151,7 @@ TEST_F(CloudNoiseTest, VolumesAreBuiltOncePerSeedAndMatchTheContract) {
     const double want = std::clamp(0.5 + 0.5 * pfbm(6 * x, 6 * y, 0.5, 6, 4, seed, kCov), 0.0, 1.0);
     EXPECT_NEAR(weather.at(i, j, 0, 0), want, want * std::ldexp(1.0, -11) + 1e-5) << "weather r at " << i << "," << j;
   }
-  const VolumeImage detail = r.readCloudVolume("cloud_detail_noise");
+  const sky::testing::VolumeImage detail = sky::testing::readCloudVolume(r, "cloud_detail_noise");
   for (const auto& [i, j, k] : {std::array{0, 0, 0}, std::array{5, 17, 31}, std::array{31, 2, 9}}) {
     const double x = (i + 0.5) / 32, y = (j + 0.5) / 32, z = (k + 0.5) / 32;
     const double want = 0.625 * wfbm(x, y, z, 2, seed, kWorley) + 0.25 * wfbm(x, y, z, 4, seed, kWorley) +

@@ -16,6 +16,7 @@
 #include "clouds/cloud_reprojection_plan.h"
 #include "gl_test_env.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -104,7 +105,7 @@ long long samplesOf(const FramePlan& plan, const std::string& name) {
 }
 
 bool allocated(const Renderer& r, const std::string& name) {
-  const std::vector<std::string> names = r.allocatedTextures();
+  const std::vector<std::string> names = sky::testing::allocatedTextures(r);
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 

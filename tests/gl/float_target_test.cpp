@@ -46,7 +46,7 @@ void main() {
   const GLuint program = cache.program({"v.vert", "f.frag", "", {}});
   RenderTargets targets;
   const int w = 37, h = 23;
-  RenderTarget& t = targets.get("pattern", w, h, GL_RGBA32F);
+  RenderTarget& t = targets.get(TargetId::Radiance, w, h, GL_RGBA32F);
   gl::VertexArray vao = gl::createVertexArray();
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer.id());
   glViewport(0, 0, w, h);

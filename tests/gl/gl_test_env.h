@@ -3,13 +3,25 @@
 // that fails a test on any GL error raised while it ran.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "sky/context.h"
+#include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 
 Context& glContext();
 Backend testBackend();
 void releaseGlContext();
+
+// Whether the next frame of the renderer's scene view runs `pass` (planned and not up to date).
+inline bool passDue(Renderer& r, const std::string& pass) {
+  const std::vector<std::string> due = sky::testing::passesDue(r, r.sceneView());
+  return std::find(due.begin(), due.end(), pass) != due.end();
+}
 
 class GlTest : public ::testing::Test {
  protected:

@@ -23,6 +23,7 @@
 #include "lut_reference_cache.h"
 #include "sky/model/lut_mapping.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -52,7 +53,7 @@ TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
   ASSERT_TRUE(renderer.plan().has("irradiance_lut"));
   renderer.renderFrame();
   const int w = spec.gpu.irradiance_width, h = spec.gpu.irradiance_height;
-  const std::vector<float> px = readLutTexture(renderer.lutTexture("irradiance_lut"), w, h);
+  const std::vector<float> px = readLutTexture(sky::testing::lutTexture(renderer, "irradiance_lut"), w, h);
 
   const ref::Atmosphere atm = loadChannelAtmosphere(scene.atmosphere.preset, "");
   const LutReference ref_luts = lutReference(atm, spec);

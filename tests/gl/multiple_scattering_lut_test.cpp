@@ -27,6 +27,7 @@
 #include "lut_reference_cache.h"
 #include "sky/model/lut_mapping.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -58,7 +59,7 @@ TEST_F(MultipleScatteringLutTest, DirectionalShMatchesTheReferenceBakeTexelByTex
   ASSERT_TRUE(renderer.plan().has("multiple_scattering_lut"));
   renderer.renderFrame();
   const int n = spec.gpu.multiple_scattering_size, nk = ref::kShCoefficients;
-  const std::vector<float> px = readLutTexture(renderer.lutTexture("multiple_scattering_lut"), n, n, nk);
+  const std::vector<float> px = readLutTexture(sky::testing::lutTexture(renderer, "multiple_scattering_lut"), n, n, nk);
 
   const ref::Atmosphere atm = loadChannelAtmosphere(scene.atmosphere.preset, "");
   const LutReference ref_luts = lutReference(atm, spec);

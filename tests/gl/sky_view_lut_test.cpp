@@ -23,6 +23,7 @@
 #include "reference/single_scattering.h"
 #include "reference/sky_view_lut.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -62,7 +63,7 @@ TEST_F(SkyViewLutTest, MatchesTheReferenceBakeTexelByTexel) {
     renderer.setScene(scene);
     ASSERT_TRUE(renderer.plan().has("sky_view_lut"));
     renderer.renderFrame();
-    const std::vector<float> px = readLutTexture(renderer.lutTexture("sky_view_lut"), w, h);
+    const std::vector<float> px = readLutTexture(sky::testing::lutTexture(renderer, "sky_view_lut"), w, h);
     const ref::LutImage& want = ref_luts.sky_view[i];
     ASSERT_EQ(want.width, w);
     ASSERT_EQ(want.height, h);

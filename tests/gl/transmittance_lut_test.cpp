@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "atmosphere/atmosphere_params.h"
-#include "atmosphere/transmittance_lut.h"
+#include "gl/gl.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 #include "gl_test_env.h"
 #include "sky/model/lut_mapping.h"
 #include "reference/transmittance_lut.h"
@@ -16,6 +17,12 @@ namespace sky::test {
 namespace {
 
 class TransmittanceLutTest : public GlTest {};
+
+// The transmittance LUT's quality knobs (sky.quality.transmittance_*).
+struct TransmittanceLutQuality {
+  int width = 256, height = 64;
+  int segments = 2;
+};
 
 std::vector<float> readRgba(GLuint texture, int w, int h) {
   std::vector<float> px(static_cast<size_t>(w) * h * 4);
@@ -45,9 +52,10 @@ Comparison compare(const std::string& preset, const TransmittanceLutQuality& q) 
     }
   }
   renderer.setScene(scene);
-  EXPECT_FALSE(renderer.plan().has("transmittance_lut")) << "unchanged inputs must not rebuild";
-  const ref::Atmosphere atm = loadChannelAtmosphere(preset, "");
-  const std::vector<float> px = readRgba(renderer.lutTexture("transmittance_lut"), q.width, q.height);
+  EXPECT_TRUE(renderer.plan().has("transmittance_lut"));
+  EXPECT_FALSE(passDue(renderer, "transmittance_lut")) << "unchanged inputs must not rebuild";
+  const model::Atmosphere atm = loadChannelAtmosphere(preset, "");
+  const std::vector<float> px = readRgba(sky::testing::lutTexture(renderer, "transmittance_lut"), q.width, q.height);
   const ref::LutImage ref_lut = ref::bakeTransmittanceLut(atm, q.width, q.height);
   Comparison out;
   for (int y = 0; y < q.height; ++y) {

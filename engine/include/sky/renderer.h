@@ -1,55 +1,48 @@
 #pragma once
-// The renderer: turns a Scene into a frame plan and runs it. Output targets are its own
-// (RGBA32F physical radiance; RGBA8 tone-mapped when planned); a host blits or samples them.
+// The renderer: sky, clouds and aerial perspective for a host's views.
+//
+// Content is set rarely and compared with what the renderer holds: a setter given what is
+// already there does nothing, and the atmosphere's LUTs, the cloud noise and the frame plan are
+// rebuilt only when their inputs change. Each frame the host gives a View (its own view and
+// projection matrices, any camera position in the world frame of sky/view.h, its viewport and
+// targets); a frame where only the camera moved validates nothing, plans nothing and builds no
+// strings (docs/architecture.md).
+//
+// Scene files (sky/scene.h) are a convenience over the same calls: setScene sets every content
+// field and a capture view from scene.camera, and renderFrame renders that view into the
+// renderer's own float target.
 #include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
-#include <string>
-#include <vector>
 
 #include "sky/context.h"
 #include "sky/frame_plan.h"
 #include "sky/image.h"
+#include "sky/lighting.h"
+#include "sky/model/atmosphere.h"
 #include "sky/scene.h"
+#include "sky/view.h"
 
 namespace sky {
 
 struct PassTime {
-  std::string name;
-  double gpu_ms = 0;  // GL_TIME_ELAPSED
-  double cpu_ms = 0;  // wall time of the pass after glFinish (synchronous timing only)
+  std::string_view name;  // the pass's name (frame_plan.h), valid for the renderer's lifetime
+  double gpu_ms = 0;      // GL_TIME_ELAPSED (0 unless timing is on)
+  double cpu_ms = 0;      // wall time of the pass after glFinish (synchronous timing only)
 };
 
-// An integrator's opaque geometry: its colour (physical radiance, the same units as the sky) and
-// depth, rendered with Renderer::camera()'s matrices at the scene's size. The sky pass shows the
-// sky where depth is 1 and the surface through aerial perspective elsewhere.
-struct HostTargets {
-  unsigned color_texture = 0;  // GL texture, RGBA16F or RGBA32F
-  unsigned depth_texture = 0;  // GL depth texture, window depth in [0, 1]
-};
-
-// World frame for opaque geometry: origin on the ground below the camera, +Z up, metres; the
-// camera sits at (0, 0, altitude). OpenGL clip conventions.
-struct CameraMatrices {
-  glm::dmat4 view, projection;
-  double near_m = 0, far_m = 0;
-};
-
-// A 3D (or 2D, depth 1) texture's texels as floats: x fastest, then y, then z, `channels` per
-// texel; texel (i, j, k) has its centre at ((i, j, k) + 0.5) / size in the unit tile.
-struct VolumeImage {
-  int width = 0, height = 0, depth = 0, channels = 0;
-  std::vector<float> texels;
-  float at(int x, int y, int z, int c) const {
-    return texels[((static_cast<size_t>(z) * static_cast<size_t>(height) + static_cast<size_t>(y)) *
-                       static_cast<size_t>(width) + static_cast<size_t>(x)) * static_cast<size_t>(channels) +
-                  static_cast<size_t>(c)];
-  }
+enum class PassTiming {
+  Off,          // no queries, no glFinish
+  Queries,      // GL_TIME_ELAPSED never waited for: gpu_ms of the newest finished frame (interactive)
+  Synchronous,  // glFinish around every pass: cpu_ms and gpu_ms of this frame (captures, benchmarks)
 };
 
 struct RendererOptions {
-  std::string shader_dir;    // empty: the default shader root
-  bool synchronous_timing = true;  // glFinish around passes so cpu_ms is meaningful
+  std::string shader_dir;   // empty: the compiled-in shaders ($SKY_SHADER_DIR, if set, overrides them)
+  PassTiming timing = PassTiming::Synchronous;
   bool cloud_jitter = true;  // false: the cloud march samples its steps' midpoints (tests)
 };
 
@@ -60,47 +53,58 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Opaque geometry of the host (both 0: none). Aerial perspective is planned only with it (or
-  // with the scene's terrain).
-  void setHostTargets(const HostTargets& targets);
-  CameraMatrices camera() const;
+  // Content. Each throws std::invalid_argument naming the field and its range and then leaves
+  // the renderer as it was.
+  void setAtmosphere(const AtmosphereDesc& atmosphere);  // a preset or a JSON file
+  // An atmosphere built in code, at the channel wavelengths (sky/model/units.h).
+  void setAtmosphere(const model::Atmosphere& atmosphere);
+  void setSky(const SkyDesc& sky);  // method, multiple-scattering model, sun disc, LUT quality
+  void setSkyMarch(const SkyMarchQuality& quality);
+  void setSun(const SunDesc& sun);  // its direction in the world frame
+  void setClouds(const CloudsDesc& clouds);
+  void setTerrain(const TerrainDesc& terrain);  // the demo's own opaque geometry
+  void setExposure(const ExposureDesc& exposure);
+  void setOutput(const OutputRequest& output);
 
-  // Validates the scene (throws std::invalid_argument naming the field) and plans the frame.
+  // One frame of `view`: runs the passes whose inputs changed and those every frame needs; with
+  // view.host set, composites into the host's colour. Returns the passes run, in order (the
+  // vector is reused by the next frame).
+  const std::vector<PassTime>& render(const View& view);
+
+  // Lighting for the host's own materials (sky/lighting.h), valid after the frame that built
+  // them (the atmosphere LUTs): computed on the GPU and read back (a sync point).
+  SunLight sunLight(const glm::dvec3& world_position_m);
+  SkyAmbient skyAmbient(const glm::dvec3& world_position_m);
+  // What host shaders sample to apply aerial perspective themselves (sky/lighting.h).
+  HostLightingResources lightingResources() const;
+
+  // Scene files: every content field of `scene` and a capture view of scene.camera at
+  // scene.width x scene.height, rendered by renderFrame into the renderer's float target.
   void setScene(const Scene& scene, const OutputRequest& output = {});
+  const std::vector<PassTime>& renderFrame();
+  View sceneView() const;  // the capture view of the last setScene
+  const Scene& scene() const;  // the content as a scene (camera and size: the last setScene's)
+
+  // The passes the content needs (built when it changes), and the ones the next frame runs.
   const FramePlan& plan() const;
-  const Scene& scene() const;
-
-  // Forgets the cached LUTs so the next frame rebuilds them (benchmarks time LUT builds this way).
-  void invalidateLuts();
-
-  // Runs the planned passes; returns their timings in plan order.
-  std::vector<PassTime> renderFrame();
 
   Image readRadiance() const;    // RGB float, W m^-2 sr^-1 nm^-1 at (680, 550, 440) nm
   Image readTonemapped() const;  // RGB in [0,1], sRGB-encoded; requires a planned tonemap pass
   // Copies the tone-mapped image into `framebuffer` (0 = the host's default) of the given size.
   void blitTonemapped(unsigned framebuffer, int width, int height) const;
 
-  // The clouds of the last frame at full precision (a scene with clouds.enabled): the cloud
-  // target, rows top to bottom like readRadiance, at the cloud resolution (resolution_scale):
-  // channels (L_c rgb in W m^-2 sr^-1 nm^-1, T_c); and the transmittance-weighted cloud
-  // distance in m (1 channel, 0 where T_c = 1). Under clouds.quality.reprojection: the
-  // resolved full-resolution layer of cloud_reprojection.
+  // The clouds of the last frame at full precision (clouds.enabled): the cloud target, rows top
+  // to bottom like readRadiance, at the cloud resolution (resolution_scale): channels (L_c rgb in
+  // W m^-2 sr^-1 nm^-1, T_c); and the transmittance-weighted cloud distance in m (1 channel, 0
+  // where T_c = 1). Under clouds.quality.reprojection: the resolved full-resolution layer.
   Image readCloudLayer() const;
   Image readCloudDistance() const;
-  // A cloud noise volume as generated (cloud_base_noise, cloud_detail_noise, cloud_curl_noise,
-  // cloud_weather; docs/clouds.md section 4), for texel tests against the CPU reference.
-  VolumeImage readCloudVolume(const std::string& name) const;
 
-  // Names of GPU textures currently allocated (for tests of "leave out what is not needed").
-  std::vector<std::string> allocatedTextures() const;
-  // GL name of a LUT texture ("transmittance_lut", "multiple_scattering_lut", "irradiance_lut",
-  // "sky_view_lut"); 0 until built. For tests, benchmarks and engines that sample them.
-  unsigned lutTexture(const std::string& name) const;
+  struct Impl;
 
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
+  friend struct RendererTesting;
 };
 
 }  // namespace sky

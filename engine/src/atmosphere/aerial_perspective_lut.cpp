@@ -1,5 +1,7 @@
 #include "atmosphere/aerial_perspective_lut.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 namespace {
 
@@ -16,22 +18,22 @@ gl::Texture makeVolume(int n) {
 
 }  // namespace
 
-void runAerialPerspectiveLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
-                             AerialPerspectiveLut& lut) {
+void runAerialPerspectiveLut(PassContext& ctx) {
+  const AtmosphereQuality& q = ctx.content.sky.quality;
+  AerialPerspectiveLut& lut = ctx.luts.aerial_perspective;
   const int n = q.aerial_perspective_size;
   if (lut.size != n) {
     lut.inscatter = makeVolume(n);
     lut.transmittance = makeVolume(n);
     lut.size = n;
   }
-  const GLuint program = shaders.program({"", "", "atmosphere/aerial_perspective_lut.comp", defines});
-  glUseProgram(program);
-  glProgramUniform1f(program, 2, static_cast<float>(q.aerial_perspective_distance_m));  // locations 2-3
-  glProgramUniform1i(program, 3, q.aerial_perspective_steps);
-  glBindImageTexture(0, lut.inscatter.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(1, lut.transmittance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glDispatchCompute(static_cast<GLuint>((n + 7) / 8), static_cast<GLuint>((n + 7) / 8), 1);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  contract::AerialPerspectiveLutParams params{};
+  params.max_distance = static_cast<float>(q.aerial_perspective_distance_m);
+  params.steps_per_slice = q.aerial_perspective_steps;
+  ctx.blocks.set(params);
+  glBindImageTexture(contract::IMAGE_OUT_0, lut.inscatter.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(contract::IMAGE_OUT_1, lut.transmittance.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  dispatch2D(ctx.program(), n, n);  // one invocation per froxel column, all slices
 }
 
 }  // namespace sky

@@ -1,10 +1,8 @@
 #pragma once
-// aerial_perspective_lut: froxel in-scattering and transmittance in front of opaque geometry
-// (shaders/atmosphere/aerial_perspective_lut.comp), rebuilt per view. Needs the atmosphere and
-// view blocks and the transmittance and multiple-scattering LUTs bound.
+// aerial_perspective_lut: froxel in-scattering and transmittance in front of opaque geometry and
+// clouds (shaders/atmosphere/aerial_perspective_lut.comp), rebuilt every frame (it follows the
+// view). Reads the atmosphere and view blocks and the transmittance and multiple-scattering LUTs.
 #include "gl/handles.h"
-#include "gl/shader_cache.h"
-#include "sky/scene.h"
 
 namespace sky {
 
@@ -13,7 +11,7 @@ struct AerialPerspectiveLut {
   int size = 0;
 };
 
-void runAerialPerspectiveLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
-                             AerialPerspectiveLut& lut);
+struct PassContext;
+void runAerialPerspectiveLut(PassContext& ctx);
 
 }  // namespace sky

@@ -10,25 +10,20 @@
 namespace sky {
 namespace {
 
-// Shader constants (atmosphere_params.glsl).
-constexpr int kProfileConstant = 0, kProfileExponential = 1, kProfileLayers = 2;
-constexpr int kPhaseUniform = 0, kPhaseRayleigh = 1, kPhaseHG = 2, kPhaseCornetteShanks = 3,
-              kPhaseTwoLobeHG = 4;
-
-void copy3(float dst[4], const std::vector<double>& src, const std::string& what) {
+void copy3(contract::vec4& dst, const std::vector<double>& src, const std::string& what) {
   if (src.size() != 3) throw std::invalid_argument(what + " must have 3 channel values");
-  for (int c = 0; c < 3; ++c) dst[c] = static_cast<float>(src[static_cast<size_t>(c)]);
+  for (size_t c = 0; c < 3; ++c) dst[c] = static_cast<float>(src[c]);
   dst[3] = 0.0f;
 }
 
 int phaseKind(const model::PhaseFunction& p, const std::string& where) {
   using K = model::PhaseFunction::Kind;
   switch (p.kind) {
-    case K::Uniform: return kPhaseUniform;
-    case K::Rayleigh: return kPhaseRayleigh;
-    case K::HenyeyGreenstein: return kPhaseHG;
-    case K::CornetteShanks: return kPhaseCornetteShanks;
-    case K::TwoLobeHG: return kPhaseTwoLobeHG;
+    case K::Uniform: return contract::PHASE_UNIFORM;
+    case K::Rayleigh: return contract::PHASE_RAYLEIGH;
+    case K::HenyeyGreenstein: return contract::PHASE_HG;
+    case K::CornetteShanks: return contract::PHASE_CORNETTE_SHANKS;
+    case K::TwoLobeHG: return contract::PHASE_TWO_LOBE_HG;
     case K::JendersieDeon: break;
   }
   throw std::invalid_argument(where + ".phase: the GPU atmosphere supports uniform, rayleigh, hg, "
@@ -37,8 +32,8 @@ int phaseKind(const model::PhaseFunction& p, const std::string& where) {
 
 }  // namespace
 
-GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
-  GpuAtmosphere g{};
+contract::AtmosphereBlock toAtmosphereBlock(const model::Atmosphere& a) {
+  contract::AtmosphereBlock g{};
   if (a.components.size() > 4) {
     throw std::invalid_argument("atmosphere.components: the GPU path holds at most 4 (got " +
                                 std::to_string(a.components.size()) + ")");
@@ -52,7 +47,7 @@ GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
   for (size_t i = 0; i < a.components.size(); ++i) {
     const model::Component& c = a.components[i];
     const std::string where = "atmosphere.components[" + std::to_string(i) + "] (" + c.name + ")";
-    GpuMediumComponent& o = g.components[i];
+    contract::MediumComponent& o = g.components[i];
     copy3(o.sigma_s, c.sigma_s, where + ".sigma_s");
     copy3(o.sigma_a, c.sigma_a, where + ".sigma_a");
     for (double e : c.sigma_e) {
@@ -66,9 +61,9 @@ GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
     for (size_t l = 0; l < 4; ++l) o.phase_moments[l] = static_cast<float>(moments[l]);
     using PK = model::DensityProfile::Kind;
     switch (c.density.kind) {
-      case PK::Constant: o.kind[0] = kProfileConstant; break;
+      case PK::Constant: o.kind[0] = contract::PROFILE_CONSTANT; break;
       case PK::Exponential:
-        o.kind[0] = kProfileExponential;
+        o.kind[0] = contract::PROFILE_EXPONENTIAL;
         o.profile[0] = static_cast<float>(c.density.scale_height_m);
         break;
       case PK::Layers: {
@@ -77,7 +72,7 @@ GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
         if (alt.size() < 2 || alt.size() > 4 || rho.size() != alt.size()) {
           throw std::invalid_argument(where + ".density.layers: the GPU path takes 2 to 4 breakpoints");
         }
-        o.kind[0] = kProfileLayers;
+        o.kind[0] = contract::PROFILE_LAYERS;
         o.kind[2] = static_cast<int>(alt.size());
         for (size_t k = 0; k < 4; ++k) {
           const size_t j = k < alt.size() ? k : alt.size() - 1;
@@ -101,7 +96,7 @@ GpuAtmosphere toGpuAtmosphere(const model::Atmosphere& a) {
   kinks.erase(std::unique(kinks.begin(), kinks.end()), kinks.end());
   if (kinks.size() > 8) throw std::invalid_argument("atmosphere: the GPU path takes at most 8 distinct layer breakpoints");
   g.kink_count = static_cast<int>(kinks.size());
-  for (size_t i = 0; i < kinks.size(); ++i) g.kink_altitude[i] = static_cast<float>(kinks[i]);
+  for (size_t i = 0; i < kinks.size(); ++i) g.kink_altitude[i / 4][i % 4] = static_cast<float>(kinks[i]);
   return g;
 }
 

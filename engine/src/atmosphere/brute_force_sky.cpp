@@ -1,13 +1,14 @@
 #include "atmosphere/brute_force_sky.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
-void runBruteForceSky(PassContext& ctx, const PlannedPass& pass) {
-  const GLuint program = fragmentProgram(ctx, pass);
-  RenderTarget& target = ctx.targets.get("radiance", ctx.scene.width, ctx.scene.height, GL_RGBA32F);
+void runBruteForceSky(PassContext& ctx) {
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
-  drawFullscreen(ctx, target, program);
+  drawFullscreen(ctx, ctx.frame.framebuffer, ctx.frame.x, ctx.frame.y, ctx.frame.width, ctx.frame.height,
+                 ctx.program());
 }
 
 }  // namespace sky

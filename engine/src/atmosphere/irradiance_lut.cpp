@@ -1,14 +1,17 @@
 #include "atmosphere/irradiance_lut.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
-void runIrradianceLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
-                      LutTexture& lut) {
-  lut.ensure(q.irradiance_width, q.irradiance_height);
-  const GLuint program = shaders.program({"", "", "atmosphere/irradiance_lut.comp", defines});
-  glProgramUniform1i(program, 0, q.irradiance_steps);
-  glProgramUniform1i(program, 1, q.irradiance_sqrt_directions);
-  lut.dispatch(program);
+void runIrradianceLut(PassContext& ctx) {
+  const AtmosphereQuality& q = ctx.content.sky.quality;
+  ctx.luts.irradiance.ensure(q.irradiance_width, q.irradiance_height);
+  contract::IrradianceLutParams params{};
+  params.ray_steps = q.irradiance_steps;
+  params.sqrt_directions = q.irradiance_sqrt_directions;
+  ctx.blocks.set(params);
+  ctx.luts.irradiance.dispatch(ctx.program());
 }
 
 }  // namespace sky

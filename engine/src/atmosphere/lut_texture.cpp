@@ -1,5 +1,7 @@
 #include "atmosphere/lut_texture.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
 void LutTexture::ensure(int width, int height, bool repeat_u, int layers) {
@@ -18,11 +20,9 @@ void LutTexture::ensure(int width, int height, bool repeat_u, int layers) {
 }
 
 void LutTexture::dispatch(GLuint program) const {
-  glUseProgram(program);
-  glBindImageTexture(0, texture_.id(), 0, layers_ > 1 ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glDispatchCompute(static_cast<GLuint>((width_ + 7) / 8), static_cast<GLuint>((height_ + 7) / 8), 1);
-  // Later passes sample it, or read it back.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glBindImageTexture(contract::IMAGE_OUT_0, texture_.id(), 0, layers_ > 1 ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA32F);
+  dispatch2D(program, width_, height_);  // later passes sample it, or read it back
 }
 
 }  // namespace sky

@@ -1,6 +1,6 @@
 #pragma once
 // A 2D (or 2D-array, layers > 1) RGBA32F LUT texture that a compute pass writes through image
-// unit 0 and later passes sample with linear filtering (texel centres at the mapping's ends).
+// unit IMAGE_OUT_0 and later passes sample with linear filtering (texel centres at the mapping's ends).
 #include "gl/handles.h"
 
 namespace sky {
@@ -9,7 +9,7 @@ class LutTexture {
  public:
   // (Re)allocates when the size changed; `repeat_u` makes u wrap (the sky-view azimuth).
   void ensure(int width, int height, bool repeat_u = false, int layers = 1);
-  // Binds the texture as image 0 and dispatches `program` over it in 8x8 groups.
+  // Binds the texture as image IMAGE_OUT_0 and dispatches `program` over its texels.
   void dispatch(GLuint program) const;
   GLuint id() const { return texture_.id(); }
   int width() const { return width_; }

@@ -1,11 +1,9 @@
 #pragma once
 // multiple_scattering_lut: the multiple-scattering LUT of the planned model: Hillaire 2020's
-// isotropic Psi(h, mu_s) (shaders/atmosphere/multiple_scattering_lut.comp) or, with
-// SKY_MS_DIRECTIONAL=1, the directional model (shaders/atmosphere/directional_ms_lut.comp).
-// Needs the atmosphere block and the transmittance LUT bound.
+// isotropic Psi(h, mu_s) (shaders/atmosphere/multiple_scattering_lut.comp) or the directional
+// model (shaders/atmosphere/directional_ms_lut.comp, its orders above the last explicit one by
+// directional_ms_tail.comp). Reads the atmosphere block and the transmittance LUT.
 #include "atmosphere/lut_texture.h"
-#include "gl/shader_cache.h"
-#include "sky/scene.h"
 
 namespace sky {
 
@@ -15,7 +13,7 @@ struct MultipleScatteringLuts {
   LutTexture order_a, order_b;  // directional: L_{n-1} and L_n, ping-pong
 };
 
-void runMultipleScatteringLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
-                              MultipleScatteringLuts& luts);
+struct PassContext;
+void runMultipleScatteringLut(PassContext& ctx);
 
 }  // namespace sky

@@ -1,25 +1,29 @@
 #include "atmosphere/sky_pass.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
-void runSkyPass(PassContext& ctx, const PlannedPass& pass) {
-  const GLuint program = fragmentProgram(ctx, pass);
-  RenderTarget& target = ctx.targets.get("radiance", ctx.scene.width, ctx.scene.height, GL_RGBA32F);
-  glProgramUniform1i(program, 3, ctx.scene.sky.quality.per_pixel_steps);  // sky.frag: locations 3-5
-  glProgramUniform1i(program, 4, ctx.scene.sky.sun_disc ? 1 : 0);
-  // The froxel lookups (opaque geometry, or clouds with the sky-view LUT) need their last slice's distance.
-  bool opaque = false, clouds = false, per_pixel = false;
-  for (const auto& [k, v] : pass.defines) {
-    opaque = opaque || (k == "SKY_OPAQUE" && v == "1");
-    clouds = clouds || (k == "SKY_CLOUDS" && v == "1");
-    per_pixel = per_pixel || (k == "SKY_PER_PIXEL_MARCH" && v == "1");
-  }
-  if (opaque || (clouds && !per_pixel)) {
-    glProgramUniform1f(program, 5, static_cast<float>(ctx.scene.sky.quality.aerial_perspective_distance_m));
-  }
-  glDisable(GL_BLEND);
+void runSkyPass(PassContext& ctx) {
+  const Scene& c = ctx.content;
+  contract::SkyParams params{};
+  params.march_steps = c.sky.quality.per_pixel_steps;
+  params.draw_sun_disc = c.sky.sun_disc ? 1 : 0;
+  params.aerial_max_distance = static_cast<float>(c.sky.quality.aerial_perspective_distance_m);
+  ctx.blocks.set(params);
   glDisable(GL_DEPTH_TEST);
-  drawFullscreen(ctx, target, program);
+  if (ctx.frame.depth_texture != 0) {
+    // L = B + L_surface A (sky.frag): dst = src0 + dst src1.
+    glEnable(GL_BLEND);
+    glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_ONE, GL_SRC1_COLOR, GL_ZERO, GL_ONE);
+    glBindTextureUnit(contract::UNIT_DEPTH, ctx.frame.depth_texture);
+  } else {
+    glDisable(GL_BLEND);
+  }
+  drawFullscreen(ctx, ctx.frame.framebuffer, ctx.frame.x, ctx.frame.y, ctx.frame.width, ctx.frame.height,
+                 ctx.program());
+  glDisable(GL_BLEND);
 }
 
 }  // namespace sky

@@ -1,13 +1,16 @@
 #include "atmosphere/sky_view_lut.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
-void runSkyViewLut(gl::ShaderCache& shaders, const AtmosphereQuality& q, const gl::Defines& defines,
-                   LutTexture& lut) {
-  lut.ensure(q.sky_view_width, q.sky_view_height, /*repeat_u=*/true);
-  const GLuint program = shaders.program({"", "", "atmosphere/sky_view_lut.comp", defines});
-  glProgramUniform1i(program, 0, q.sky_view_steps);
-  lut.dispatch(program);
+void runSkyViewLut(PassContext& ctx) {
+  const AtmosphereQuality& q = ctx.content.sky.quality;
+  ctx.luts.sky_view.ensure(q.sky_view_width, q.sky_view_height, /*repeat_u=*/true);
+  contract::SkyViewLutParams params{};
+  params.ray_steps = q.sky_view_steps;
+  ctx.blocks.set(params);
+  ctx.luts.sky_view.dispatch(ctx.program());
 }
 
 }  // namespace sky

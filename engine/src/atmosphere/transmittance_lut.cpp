@@ -1,12 +1,17 @@
 #include "atmosphere/transmittance_lut.h"
 
+#include "frame/pass_context.h"
+
 namespace sky {
 
-void runTransmittanceLut(gl::ShaderCache& shaders, const TransmittanceLutQuality& q, LutTexture& lut) {
-  lut.ensure(q.width, q.height);
-  const GLuint program = shaders.program({"", "", "atmosphere/transmittance_lut.comp", {}});
-  glProgramUniform1i(program, 0, q.segments);
-  lut.dispatch(program);
+void runTransmittanceLut(PassContext& ctx) {
+  const AtmosphereQuality& q = ctx.content.sky.quality;
+  LutTexture& lut = ctx.luts.transmittance;
+  lut.ensure(q.transmittance_width, q.transmittance_height);
+  contract::TransmittanceLutParams params{};
+  params.segments = q.transmittance_segments;
+  ctx.blocks.set(params);
+  lut.dispatch(ctx.program());
 }
 
 }  // namespace sky

@@ -1,18 +1,8 @@
 #pragma once
 // transmittance_lut: the compute pass that fills T(r, mu) (shaders/atmosphere/transmittance_lut.comp)
-// into an RGBA32F texture (optical depth in 16F visibly bands, DESIGN.md section 4).
-#include "atmosphere/lut_texture.h"
-#include "gl/shader_cache.h"
-
+// into an RGBA32F texture (optical depth in 16F visibly bands, DESIGN.md section 4). Reads the
+// atmosphere block; writes AtmosphereLuts::transmittance.
 namespace sky {
-
-struct TransmittanceLutQuality {
-  int width = 256, height = 64;  // mu x r texels
-  int segments = 2;              // Gauss-Legendre segments per smooth piece of a ray (8 nodes each)
-  bool operator==(const TransmittanceLutQuality&) const = default;
-};
-
-// Needs the atmosphere block bound. Writes `lut`.
-void runTransmittanceLut(gl::ShaderCache& shaders, const TransmittanceLutQuality& q, LutTexture& lut);
-
+struct PassContext;
+void runTransmittanceLut(PassContext& ctx);
 }  // namespace sky

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "frame/pass_context.h"
+
 namespace sky {
 namespace {
 
@@ -23,47 +25,39 @@ void ensureTargets(CloudTargets& t, int w, int h) {
   t.height = h;
 }
 
-// Uniforms of shaders/clouds/cloud_jitter.glsl.
-void setSamplingUniforms(GLuint program, const CloudMarchSampling& s) {
-  glProgramUniform4i(program, 10, s.pixel_x, s.pixel_y, s.full_width, s.full_height);
-  glProgramUniform2f(program, 11, s.jitter_shift, s.jitter ? 1.0f : 0.0f);
-  glBindTextureUnit(kUnitCloudBlueNoise, s.blue_noise);
-}
-
 }  // namespace
 
-void cloudTargetSize(const Scene& scene, int& width, int& height) {
-  const double s = scene.clouds.quality.resolution_scale;
-  width = std::max(1, static_cast<int>(std::ceil(scene.width * s)));
-  height = std::max(1, static_cast<int>(std::ceil(scene.height * s)));
+void cloudTargetSize(const CloudQuality& q, int image_width, int image_height, int& width, int& height) {
+  const double s = q.resolution_scale;
+  width = std::max(1, static_cast<int>(std::ceil(image_width * s)));
+  height = std::max(1, static_cast<int>(std::ceil(image_height * s)));
 }
 
-void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets,
-                   const CloudMarchSampling& sampling) {
-  const int w = sampling.width, h = sampling.height;
+void runCloudMarch(PassContext& ctx) {
+  const CloudMarchSampling& s = ctx.clouds.reprojection.beginFrame(ctx);
+  CloudTargets& targets = ctx.clouds.targets;
+  const int w = s.width, h = s.height;
   ensureTargets(targets, w, h);
-  if (pass.stage == "compute") {
-    const GLuint program = ctx.shaders.program({"", "", pass.shaders.at(0), pass.defines});
-    glProgramUniform2i(program, 0, w, h);
-    setSamplingUniforms(program, sampling);
-    glUseProgram(program);
-    glBindImageTexture(0, targets.layer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glBindImageTexture(1, targets.distance.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-    glDispatchCompute(static_cast<GLuint>((w + 7) / 8), static_cast<GLuint>((h + 7) / 8), 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+  contract::CloudSamplingParams params{};
+  params.target[0] = w;
+  params.target[1] = h;
+  params.block[0] = s.pixel_x;
+  params.block[1] = s.pixel_y;
+  params.block[2] = s.full_width;
+  params.block[3] = s.full_height;
+  params.jitter[0] = s.jitter_shift;
+  params.jitter[1] = s.jitter ? 1.0f : 0.0f;
+  ctx.blocks.set(params);
+  glBindTextureUnit(contract::UNIT_CLOUD_BLUE_NOISE, s.blue_noise);
+  if (ctx.content.clouds.quality.pass == CloudPass::Compute) {
+    glBindImageTexture(contract::IMAGE_OUT_0, targets.layer.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindImageTexture(contract::IMAGE_OUT_1, targets.distance.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+    dispatch2D(ctx.program(), w, h);
     return;
   }
-  const GLuint program = fragmentProgram(ctx, pass);
-  glProgramUniform2i(program, 0, w, h);
-  setSamplingUniforms(program, sampling);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, targets.framebuffer.id());
-  glViewport(0, 0, w, h);
-  glUseProgram(program);
-  glBindVertexArray(ctx.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  drawFullscreen(ctx, targets.framebuffer.id(), 0, 0, w, h, ctx.program());
 }
 
 }  // namespace sky

@@ -1,11 +1,10 @@
 #pragma once
 // cloud_march: the clouds along every view ray (shaders/clouds/cloud_march.{frag,comp}, one
 // shared include) into the cloud target: rgb = L_c (in-scattered radiance of the clouds alone),
-// a = T_c, and the transmittance-weighted cloud distance (m) beside it. Needs the atmosphere,
-// view and cloud blocks, the transmittance and irradiance LUTs and the cloud volumes bound.
-#include "frame/pass_context.h"
-#include "clouds/cloud_sampling.h"
+// a = T_c, and the transmittance-weighted cloud distance (m) beside it. Reads the atmosphere,
+// view and cloud blocks, the transmittance and irradiance LUTs and the cloud volumes.
 #include "gl/handles.h"
+#include "sky/scene.h"
 
 namespace sky {
 
@@ -17,12 +16,12 @@ struct CloudTargets {
   explicit operator bool() const { return static_cast<bool>(layer); }
 };
 
-// Size of the cloud target for an image of width x height at resolution_scale.
-void cloudTargetSize(const Scene& scene, int& width, int& height);
+// Size of the cloud target for an image of image_width x image_height at resolution_scale.
+void cloudTargetSize(const CloudQuality& quality, int image_width, int image_height, int& width, int& height);
 
-// Marches `sampling`'s target (the full-resolution cloud target, or one pixel of every
-// reprojection block) with its jitter.
-void runCloudMarch(PassContext& ctx, const PlannedPass& pass, CloudTargets& targets,
-                   const CloudMarchSampling& sampling);
+struct PassContext;
+// Marches this frame's sampling (CloudReprojection::beginFrame: the full-resolution cloud
+// target, or one pixel of every reprojection block) with its jitter.
+void runCloudMarch(PassContext& ctx);
 
 }  // namespace sky

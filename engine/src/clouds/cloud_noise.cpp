@@ -1,5 +1,7 @@
 #include "clouds/cloud_noise.h"
 
+#include "frame/pass_context.h"
+
 #include <stdexcept>
 
 namespace sky {
@@ -29,43 +31,51 @@ gl::Texture makeMap(int n, GLenum format) {
   return t;
 }
 
-void dispatchVolume(gl::ShaderCache& shaders, int seed, int volume, GLuint texture, GLenum format, int n, bool three_d) {
-  const GLuint program = shaders.program({"", "", "clouds/cloud_noise.comp", {{"CLOUD_NOISE_VOLUME", std::to_string(volume)}}});
+void dispatchVolume(GLuint program, GLuint texture, GLenum format, int n, bool three_d) {
   glUseProgram(program);
-  glProgramUniform1ui(program, 0, static_cast<GLuint>(seed));
-  glBindImageTexture(0, texture, 0, three_d ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY, format);
-  const GLuint groups = static_cast<GLuint>(three_d ? n / 4 : n / 8);
+  glBindImageTexture(contract::IMAGE_OUT_0, texture, 0, three_d ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY, format);
+  const int g = three_d ? contract::GROUP_SIZE_3D : contract::GROUP_SIZE_2D;
+  const GLuint groups = contract::groups(n, g);
   glDispatchCompute(groups, groups, three_d ? groups : 1);
+}
+
+void setSeed(PassContext& ctx, int seed) {
+  contract::CloudNoiseParams params{};
+  params.seed = static_cast<contract::uint>(seed);
+  ctx.blocks.set(params);
 }
 
 }  // namespace
 
-void runCloudNoise(gl::ShaderCache& shaders, int seed, CloudVolumes& v) {
+void runCloudNoise(PassContext& ctx) {
+  CloudVolumes& v = ctx.clouds.volumes;
   if (!v.base) {
     v.base = makeVolume(kCloudBaseSize, GL_R16F);
     v.detail = makeVolume(kCloudDetailSize, GL_R16F);
     v.curl = makeMap(kCloudCurlSize, GL_RG16F);
   }
-  dispatchVolume(shaders, seed, 0, v.base.id(), GL_R16F, kCloudBaseSize, true);
-  dispatchVolume(shaders, seed, 1, v.detail.id(), GL_R16F, kCloudDetailSize, true);
-  dispatchVolume(shaders, seed, 2, v.curl.id(), GL_RG16F, kCloudCurlSize, false);
+  const int seed = ctx.content.clouds.seed;
+  setSeed(ctx, seed);
+  // The pass's programs are CLOUD_NOISE_VOLUME 0, 1, 2 (frame/pass_table.cpp).
+  dispatchVolume(ctx.program(0), v.base.id(), GL_R16F, kCloudBaseSize, true);
+  dispatchVolume(ctx.program(1), v.detail.id(), GL_R16F, kCloudDetailSize, true);
+  dispatchVolume(ctx.program(2), v.curl.id(), GL_RG16F, kCloudCurlSize, false);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
   v.noise_seed = seed;
 }
 
-void runCloudWeather(gl::ShaderCache& shaders, int seed, CloudVolumes& v) {
+void runCloudWeather(PassContext& ctx) {
+  CloudVolumes& v = ctx.clouds.volumes;
   if (!v.weather) v.weather = makeMap(kCloudWeatherSize, GL_RGBA16F);
-  const GLuint program = shaders.program({"", "", "clouds/cloud_weather.comp", {}});
-  glUseProgram(program);
-  glProgramUniform1ui(program, 0, static_cast<GLuint>(seed));
-  glBindImageTexture(0, v.weather.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glDispatchCompute(kCloudWeatherSize / 8, kCloudWeatherSize / 8, 1);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  const int seed = ctx.content.clouds.seed;
+  setSeed(ctx, seed);
+  glBindImageTexture(contract::IMAGE_OUT_0, v.weather.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  dispatch2D(ctx.program(), kCloudWeatherSize, kCloudWeatherSize);
   v.weather_seed = seed;
 }
 
-VolumeImage readCloudVolume(const CloudVolumes& v, const std::string& name) {
-  VolumeImage d;
+testing::VolumeImage readCloudVolume(const CloudVolumes& v, const std::string& name) {
+  testing::VolumeImage d;
   GLuint texture = 0;
   GLenum format = GL_RED;
   if (name == "cloud_base_noise") {

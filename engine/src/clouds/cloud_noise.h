@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "gl/handles.h"
-#include "gl/shader_cache.h"
-#include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky {
 
@@ -21,13 +20,14 @@ struct CloudVolumes {
   int noise_seed = -1, weather_seed = -1;  // what they hold; -1 before the first build
 };
 
-// Allocates (first time) and fills the three noise volumes for `seed`.
-void runCloudNoise(gl::ShaderCache& shaders, int seed, CloudVolumes& volumes);
-// Allocates (first time) and fills the weather map for `seed`.
-void runCloudWeather(gl::ShaderCache& shaders, int seed, CloudVolumes& volumes);
+struct PassContext;
+// cloud_noise: allocates (first time) and fills the three noise volumes of clouds.seed.
+void runCloudNoise(PassContext& ctx);
+// cloud_weather: allocates (first time) and fills the weather map of clouds.seed.
+void runCloudWeather(PassContext& ctx);
 
-// A volume's texels as floats (sky/renderer.h: VolumeImage). Name:
+// A volume's texels as floats (sky/testing.h: VolumeImage). Name:
 // cloud_base_noise|cloud_detail_noise|cloud_curl_noise|cloud_weather.
-VolumeImage readCloudVolume(const CloudVolumes& volumes, const std::string& name);
+testing::VolumeImage readCloudVolume(const CloudVolumes& volumes, const std::string& name);
 
 }  // namespace sky

@@ -1,12 +1,11 @@
 #include "clouds/cloud_reprojection.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <stdexcept>
 
 #include "clouds/cloud_blue_noise.h"
 #include "clouds/cloud_reprojection_plan.h"
+#include "frame/pass_context.h"
 
 namespace sky {
 namespace {
@@ -50,7 +49,7 @@ void CloudReprojection::release() {
   history_[1] = {};
   width_ = height_ = 0;
   has_resolved_ = history_valid_ = false;
-  key_.clear();
+  inputs_ = {};
   frame_ = 0;
 }
 
@@ -73,10 +72,10 @@ void CloudReprojection::ensureHistory(int w, int h) {
   history_valid_ = has_resolved_ = false;
 }
 
-CloudMarchSampling CloudReprojection::beginFrame(const Scene& scene, const PlannedPass& march,
-                                                 const std::string& atmosphere_key) {
+const CloudMarchSampling& CloudReprojection::beginFrame(const PassContext& ctx) {
+  const Scene& scene = ctx.content;
   CloudMarchSampling s;
-  cloudTargetSize(scene, s.full_width, s.full_height);
+  cloudTargetSize(scene.clouds.quality, ctx.view.width, ctx.view.height, s.full_width, s.full_height);
   s.jitter = false;  // sample 0 of every pixel: step midpoints
   const CloudQuality& q = scene.clouds.quality;
   if (!q.reprojection) {
@@ -84,20 +83,13 @@ CloudMarchSampling CloudReprojection::beginFrame(const Scene& scene, const Plann
     s.width = s.full_width;
     s.height = s.full_height;
     sampling_ = s;
-    return s;
+    return sampling_;
   }
-  // Everything a converged pixel depends on besides the clouds fields (compared on their own).
-  std::string key = atmosphere_key + "|" + march.stage;
-  for (const auto& [name, value] : march.defines) key += "|" + name + "=" + value;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "|sun %.17g %.17g|%dx%d|%dx%d|%d|jitter %d", scene.sun.zenith_deg,
-                scene.sun.azimuth_deg, scene.width, scene.height, s.full_width, s.full_height,
-                q.reprojection_pixels, jitter_ ? 1 : 0);
-  key += buf;
-  const CloudsDesc clouds = withoutMotion(scene.clouds);
-  if (key != key_ || !(clouds == clouds_)) {
-    key_ = key;
-    clouds_ = clouds;
+  // Everything a converged pixel depends on (the camera and the field's motion are reprojected).
+  const Inputs inputs{ctx.plan_version, ctx.luts.builds, scene.sun, withoutMotion(scene.clouds), ctx.view.width,
+                      ctx.view.height, jitter_};
+  if (!(inputs == inputs_)) {
+    inputs_ = inputs;
     history_valid_ = false;
     frame_ = 0;
   }
@@ -114,44 +106,68 @@ CloudMarchSampling CloudReprojection::beginFrame(const Scene& scene, const Plann
   s.width = (s.full_width + s.block - 1) / s.block;
   s.height = (s.full_height + s.block - 1) / s.block;
   sampling_ = s;
-  return s;
+  return sampling_;
 }
 
-void CloudReprojection::resolve(PassContext& ctx, const PlannedPass& pass, const CloudTargets& fresh) {
+void CloudReprojection::resolve(PassContext& ctx) {
   const CloudMarchSampling& s = sampling_;
+  const CloudTargets& fresh = ctx.clouds.targets;
   if (!fresh || fresh.width != s.width || fresh.height != s.height) {
     throw std::logic_error("cloud_reprojection: no fresh samples of this frame (cloud_march must run first)");
   }
   ensureHistory(s.full_width, s.full_height);
-  const GpuView view = makeGpuView(ctx.scene);
+  const FrameView& v = ctx.view;
   double origin[2];
-  fieldOrigin(ctx.scene.clouds, origin);
+  fieldOrigin(ctx.content.clouds, origin);
   const double shift[2] = {origin[0] - previous_origin_[0], origin[1] - previous_origin_[1]};
-  const bool still = history_valid_ && std::memcmp(&view, &previous_view_, sizeof view) == 0 &&
-                     shift[0] == 0.0 && shift[1] == 0.0;
-  const GpuView& p = history_valid_ ? previous_view_ : view;
+  const double sun_azimuth = v.block.sun_azimuth;
+  const bool still = history_valid_ && v.world_to_clip == previous_world_to_clip_ &&
+                     v.camera_world == previous_camera_ && sun_azimuth == previous_sun_azimuth_ && shift[0] == 0.0 &&
+                     shift[1] == 0.0;
 
-  const GLuint program = fragmentProgram(ctx, pass);
-  glProgramUniform4i(program, 0, s.pixel_x, s.pixel_y, s.block, history_valid_ ? 1 : 0);
-  glProgramUniform4f(program, 1, p.camera_right[0], p.camera_right[1], p.camera_right[2], p.tan_half_fov);
-  glProgramUniform4f(program, 2, p.camera_up[0], p.camera_up[1], p.camera_up[2], p.camera_altitude);
-  glProgramUniform4f(program, 3, p.camera_forward[0], p.camera_forward[1], p.camera_forward[2], p.sun_azimuth);
-  glProgramUniform4f(program, 4, static_cast<float>(shift[0]), static_cast<float>(shift[1]), still ? 1.0f : 0.0f,
-                     static_cast<float>(kCloudHistoryMaxSamples));
+  // This frame's local frame -> world: p_W = R^T p_L + g.
+  const glm::dmat3 Rt = glm::transpose(v.local_from_world);
+  glm::dmat4 local_to_world(1.0);
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) local_to_world[c][r] = Rt[c][r];
+  }
+  local_to_world[3] = glm::dvec4(v.ground_world, 1.0);
+  const bool have = history_valid_;
+  const glm::dmat4 prev_clip = (have ? previous_world_to_clip_ : v.world_to_clip) * local_to_world;
+  const glm::dvec3 prev_camera = v.local_from_world * ((have ? previous_camera_ : v.camera_world) - v.ground_world);
+  // The field's own motion in this frame's local axes.
+  const glm::dvec3 motion = v.local_from_world * glm::dvec3(shift[0], shift[1], 0.0);
+
+  contract::CloudReprojectionParams params{};
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) params.previous_local_to_clip.col[c][static_cast<size_t>(r)] = static_cast<float>(prev_clip[c][r]);
+  }
+  params.previous_camera[0] = static_cast<float>(prev_camera.x);
+  params.previous_camera[1] = static_cast<float>(prev_camera.y);
+  params.previous_camera[2] = static_cast<float>(prev_camera.z);
+  params.previous_camera[3] = static_cast<float>(have ? previous_sun_azimuth_ : sun_azimuth);
+  params.block[0] = s.pixel_x;
+  params.block[1] = s.pixel_y;
+  params.block[2] = s.block;
+  params.block[3] = history_valid_ ? 1 : 0;
+  params.motion[0] = static_cast<float>(motion.x);
+  params.motion[1] = static_cast<float>(motion.y);
+  params.motion[2] = still ? 1.0f : 0.0f;
+  params.motion[3] = static_cast<float>(kCloudHistoryMaxSamples);
+  ctx.blocks.set(params);
+
   const History& previous = history_[1 - next_];
-  glBindTextureUnit(kUnitCloudFreshLayer, fresh.layer.id());
-  glBindTextureUnit(kUnitCloudFreshDistance, fresh.distance.id());
-  glBindTextureUnit(kUnitCloudHistoryLayer, previous.layer.id());
-  glBindTextureUnit(kUnitCloudHistoryAux, previous.aux.id());
+  glBindTextureUnit(contract::UNIT_CLOUD_FRESH_LAYER, fresh.layer.id());
+  glBindTextureUnit(contract::UNIT_CLOUD_FRESH_DISTANCE, fresh.distance.id());
+  glBindTextureUnit(contract::UNIT_CLOUD_HISTORY_LAYER, previous.layer.id());
+  glBindTextureUnit(contract::UNIT_CLOUD_HISTORY_AUX, previous.aux.id());
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, history_[next_].framebuffer.id());
-  glViewport(0, 0, width_, height_);
-  glUseProgram(program);
-  glBindVertexArray(ctx.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  drawFullscreen(ctx, history_[next_].framebuffer.id(), 0, 0, width_, height_, ctx.program());
 
-  previous_view_ = view;
+  previous_world_to_clip_ = v.world_to_clip;
+  previous_camera_ = v.camera_world;
+  previous_sun_azimuth_ = sun_azimuth;
   previous_origin_[0] = origin[0];
   previous_origin_[1] = origin[1];
   resolved_ = next_;
@@ -159,5 +175,7 @@ void CloudReprojection::resolve(PassContext& ctx, const PlannedPass& pass, const
   has_resolved_ = history_valid_ = true;
   ++frame_;
 }
+
+void runCloudReprojection(PassContext& ctx) { ctx.clouds.reprojection.resolve(ctx); }
 
 }  // namespace sky

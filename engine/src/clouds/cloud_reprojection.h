@@ -7,15 +7,14 @@
 // frame's layer, which the sky composite reads instead of the march target.
 //
 // The history is reset (every pixel starts from its fresh samples again) when what a pixel
-// converges to changes: the atmosphere or its LUT quality, the sun, any clouds field other than
+// converges to changes: the atmosphere's LUTs (rebuilt), the sun, any clouds field other than
 // offset_m, wind_mps and time_s (the field's motion, which is reprojected), the image or cloud
-// target size, reprojection_pixels, or the march's permutation (projection, pass, opaque
-// geometry, shadow map). Camera heading, pitch, fov and altitude are reprojected.
-#include <string>
+// target size, or the plan (projection, pass, opaque geometry, shadow map). The camera's motion
+// and turn, in any projection, are reprojected.
+#include <glm/glm.hpp>
 
 #include "clouds/cloud_march.h"
 #include "clouds/cloud_sampling.h"
-#include "frame/view_params.h"
 #include "gl/handles.h"
 
 namespace sky {
@@ -24,14 +23,18 @@ namespace sky {
 // dithering matrix, so consecutive frames' pixels lie far apart in the block).
 void cloudBlockPixel(int block, long long frame, int& x, int& y);
 
+struct PassContext;
+// The cloud_reprojection pass's driver.
+void runCloudReprojection(PassContext& ctx);
+
 class CloudReprojection {
  public:
-  // This frame's march: called by the cloud_march pass. Resets the history when the scene
+  // This frame's march: called by the cloud_march pass. Resets the history when the content
   // invalidates it; with reprojection off releases it and marches every pixel (sample index 0).
-  // `atmosphere_key` names the atmosphere and its LUT quality.
-  CloudMarchSampling beginFrame(const Scene& scene, const PlannedPass& march, const std::string& atmosphere_key);
-  // The cloud_reprojection pass: resolves this frame's full-resolution layer from `fresh`.
-  void resolve(PassContext& ctx, const PlannedPass& pass, const CloudTargets& fresh);
+  const CloudMarchSampling& beginFrame(const PassContext& ctx);
+  // The cloud_reprojection pass: resolves this frame's full-resolution layer from the march's
+  // target.
+  void resolve(PassContext& ctx);
 
   // The layer of the last resolve, (L_c, T_c) and (t_c, n); 0 with reprojection off.
   GLuint resolvedLayer() const { return has_resolved_ ? history_[resolved_].layer.id() : 0; }
@@ -62,9 +65,18 @@ class CloudReprojection {
   CloudMarchSampling sampling_;
   // What the history was made with (reset when it changes) and the previous frame's camera and
   // field origin (reprojected).
-  std::string key_;
-  CloudsDesc clouds_;
-  GpuView previous_view_{};
+  struct Inputs {
+    long long plan_version = -1, lut_builds = -1;
+    SunDesc sun;
+    CloudsDesc clouds;  // without the field's motion
+    int width = 0, height = 0;
+    bool jitter = true;
+    bool operator==(const Inputs&) const = default;
+  };
+  Inputs inputs_;
+  glm::dmat4 previous_world_to_clip_{1.0};
+  glm::dvec3 previous_camera_{0.0};
+  double previous_sun_azimuth_ = 0;
   double previous_origin_[2] = {0, 0};
 };
 

@@ -14,9 +14,9 @@ inline constexpr int kCloudHistoryMaxSamples = 8;
 // b = sqrt(clouds.quality.reprojection_pixels) with reprojection on, else 1.
 int cloudReprojectionBlock(const CloudQuality& quality);
 
-// With reprojection on: turns the planned cloud_march (the last pass of `plan`) into the
-// reduced march (define CLOUD_REPROJECTION_BLOCK, samples per full-resolution pixel / N) and
+// With reprojection on: counts the planned cloud_march (the last pass of `plan`, planned with
+// CLOUD_REPROJECTION_BLOCK b) as the reduced march (samples per full-resolution pixel / N) and
 // plans cloud_reprojection after it. With it off the plan is left as it is.
-void planCloudReprojection(const Scene& scene, FramePlan& plan);
+void planCloudReprojection(const Scene& scene, bool equirect, FramePlan& plan);
 
 }  // namespace sky

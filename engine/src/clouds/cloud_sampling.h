@@ -1,15 +1,10 @@
 #pragma once
-// What one frame's cloud march samples (shaders/clouds/cloud_jitter.glsl): the pixel of every
-// reprojection block it marches, the target size that follows, and the blue-noise jitter of
-// its samples within their steps. Made per frame by CloudReprojection::beginFrame.
+// What one frame's cloud march samples (shaders/contract/passes/cloud_sampling.glsl): the pixel
+// of every reprojection block it marches, the target size that follows, and the blue-noise
+// jitter of its samples within their steps. Made per frame by CloudReprojection::beginFrame.
 #include "gl/gl.h"
 
 namespace sky {
-
-// Texture units of the reprojection (shaders/clouds/cloud_jitter.glsl and
-// cloud_reprojection.frag), above frame/bindings.h's cloud units.
-inline constexpr unsigned kUnitCloudBlueNoise = 20, kUnitCloudFreshLayer = 21, kUnitCloudFreshDistance = 22,
-                          kUnitCloudHistoryLayer = 23, kUnitCloudHistoryAux = 24;
 
 struct CloudMarchSampling {
   int block = 1;                        // b = sqrt(reprojection_pixels); 1: every pixel

@@ -1,6 +1,7 @@
 #include "clouds/cloud_shadow_map.h"
 
 #include "clouds/cloud_params.h"
+#include "frame/pass_context.h"
 
 namespace sky {
 namespace {
@@ -15,7 +16,9 @@ void setClampLinear(GLuint t) {
 
 }  // namespace
 
-void runCloudShadowMap(gl::ShaderCache& shaders, int size, CloudShadowMap& map) {
+void runCloudShadowMap(PassContext& ctx) {
+  const int size = ctx.content.clouds.quality.shadow_map_size;
+  CloudShadowMap& map = ctx.clouds.shadow_map;
   if (map.size != size) {
     map.depth = gl::createTexture(GL_TEXTURE_3D);
     glTextureStorage3D(map.depth.id(), 1, GL_R32F, size, size, kCloudShadowSlices);
@@ -25,12 +28,9 @@ void runCloudShadowMap(gl::ShaderCache& shaders, int size, CloudShadowMap& map) 
     setClampLinear(map.range.id());
     map.size = size;
   }
-  const GLuint program = shaders.program({"", "", "clouds/cloud_shadow_map.comp", {}});
-  glUseProgram(program);
-  glBindImageTexture(0, map.depth.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_R32F);
-  glBindImageTexture(1, map.range.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
-  glDispatchCompute(static_cast<GLuint>((size + 7) / 8), static_cast<GLuint>((size + 7) / 8), 1);
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glBindImageTexture(contract::IMAGE_OUT_0, map.depth.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(contract::IMAGE_OUT_1, map.range.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
+  dispatch2D(ctx.program(), size, size);
 }
 
 }  // namespace sky

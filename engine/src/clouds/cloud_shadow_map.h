@@ -5,7 +5,6 @@
 // the scene asks for it (clouds.quality.shadow_map); cloud_march reads it instead of marching
 // towards the sun.
 #include "gl/handles.h"
-#include "gl/shader_cache.h"
 
 namespace sky {
 
@@ -17,6 +16,8 @@ struct CloudShadowMap {
 };
 
 // Needs the atmosphere, view and cloud blocks and the cloud volumes bound.
-void runCloudShadowMap(gl::ShaderCache& shaders, int size, CloudShadowMap& map);
+struct PassContext;
+// cloud_shadow_map: the clouds' optical depth from the sun over a square around the camera.
+void runCloudShadowMap(PassContext& ctx);
 
 }  // namespace sky

@@ -4,8 +4,18 @@
 
 namespace sky {
 
-RenderTarget& RenderTargets::get(const std::string& name, int width, int height, GLenum internal_format) {
-  RenderTarget& t = targets_[name];
+const char* targetName(TargetId id) {
+  switch (id) {
+    case TargetId::Radiance: return "radiance";
+    case TargetId::SceneDepth: return "scene_depth";
+    case TargetId::Tonemapped: return "tonemapped";
+    case TargetId::Count: break;
+  }
+  return "?";
+}
+
+RenderTarget& RenderTargets::get(TargetId id, int width, int height, GLenum internal_format) {
+  RenderTarget& t = targets_[static_cast<size_t>(id)];
   if (t.texture && t.width == width && t.height == height && t.format == internal_format) return t;
   t.texture = gl::createTexture(GL_TEXTURE_2D);
   glTextureStorage2D(t.texture.id(), 1, internal_format, width, height);
@@ -13,10 +23,13 @@ RenderTarget& RenderTargets::get(const std::string& name, int width, int height,
   glTextureParameteri(t.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  t.framebuffer = gl::createFramebuffer();
-  glNamedFramebufferTexture(t.framebuffer.id(), GL_COLOR_ATTACHMENT0, t.texture.id(), 0);
-  if (glCheckNamedFramebufferStatus(t.framebuffer.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("render target " + name + " is incomplete");
+  t.framebuffer.reset();
+  if (internal_format != GL_DEPTH_COMPONENT32F) {
+    t.framebuffer = gl::createFramebuffer();
+    glNamedFramebufferTexture(t.framebuffer.id(), GL_COLOR_ATTACHMENT0, t.texture.id(), 0);
+    if (glCheckNamedFramebufferStatus(t.framebuffer.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error(std::string("render target ") + targetName(id) + " is incomplete");
+    }
   }
   t.width = width;
   t.height = height;
@@ -24,28 +37,33 @@ RenderTarget& RenderTargets::get(const std::string& name, int width, int height,
   return t;
 }
 
-RenderTarget& RenderTargets::getDepth(const std::string& name, int width, int height) {
-  RenderTarget& t = targets_[name];
-  if (t.texture && t.width == width && t.height == height) return t;
-  t.texture = gl::createTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(t.texture.id(), 1, GL_DEPTH_COMPONENT32F, width, height);
-  glTextureParameteri(t.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(t.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  t.framebuffer.reset();
-  t.width = width;
-  t.height = height;
-  t.format = GL_DEPTH_COMPONENT32F;
-  return t;
+const RenderTarget* RenderTargets::find(TargetId id) const {
+  const RenderTarget& t = targets_[static_cast<size_t>(id)];
+  return t ? &t : nullptr;
 }
 
-const RenderTarget* RenderTargets::find(const std::string& name) const {
-  auto it = targets_.find(name);
-  return it == targets_.end() ? nullptr : &it->second;
+GLuint RenderTargets::colorDepthFramebuffer(TargetId color, TargetId depth) {
+  const RenderTarget& c = targets_[static_cast<size_t>(color)];
+  const RenderTarget& d = targets_[static_cast<size_t>(depth)];
+  if (!c || !d) throw std::logic_error("colorDepthFramebuffer: allocate both targets first");
+  if (!color_depth_ || color_depth_textures_[0] != c.texture.id() || color_depth_textures_[1] != d.texture.id()) {
+    color_depth_ = gl::createFramebuffer();
+    glNamedFramebufferTexture(color_depth_.id(), GL_COLOR_ATTACHMENT0, c.texture.id(), 0);
+    glNamedFramebufferTexture(color_depth_.id(), GL_DEPTH_ATTACHMENT, d.texture.id(), 0);
+    if (glCheckNamedFramebufferStatus(color_depth_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error(std::string(targetName(color)) + " + " + targetName(depth) + " framebuffer is incomplete");
+    }
+    color_depth_textures_[0] = c.texture.id();
+    color_depth_textures_[1] = d.texture.id();
+  }
+  return color_depth_.id();
 }
 
 std::vector<std::string> RenderTargets::names() const {
   std::vector<std::string> out;
-  for (const auto& [k, v] : targets_) out.push_back(k);
+  for (size_t i = 0; i < targets_.size(); ++i) {
+    if (targets_[i]) out.emplace_back(targetName(static_cast<TargetId>(i)));
+  }
   return out;
 }
 

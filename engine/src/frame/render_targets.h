@@ -1,7 +1,7 @@
 #pragma once
-// Named colour targets (texture + framebuffer) allocated on first use, so a frame allocates only
-// what its planned passes write.
-#include <map>
+// The renderer's own 2D targets, allocated on first use, so a frame allocates only what its
+// planned passes write. Indexed by TargetId (no names are built per frame).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -9,24 +9,35 @@
 
 namespace sky {
 
+enum class TargetId {
+  Radiance,    // RGBA32F physical radiance (the frame's colour when no host target is given)
+  SceneDepth,  // DEPTH_COMPONENT32F of the demo terrain
+  Tonemapped,  // RGBA8 sRGB
+  Count
+};
+const char* targetName(TargetId id);  // "radiance", "scene_depth", "tonemapped"
+
 struct RenderTarget {
   gl::Texture texture;
-  gl::Framebuffer framebuffer;
+  gl::Framebuffer framebuffer;  // colour targets: the texture alone at attachment 0
   int width = 0, height = 0;
   GLenum format = 0;
+  explicit operator bool() const { return static_cast<bool>(texture); }
 };
 
 class RenderTargets {
  public:
-  // Returns the target `name`, (re)allocating it when its size or format changed.
-  RenderTarget& get(const std::string& name, int width, int height, GLenum internal_format);
-  // A DEPTH_COMPONENT32F texture (no framebuffer of its own: attach it to a colour target's).
-  RenderTarget& getDepth(const std::string& name, int width, int height);
-  const RenderTarget* find(const std::string& name) const;
-  std::vector<std::string> names() const;
+  // The target, (re)allocated when its size or format changed; depth formats get no framebuffer.
+  RenderTarget& get(TargetId id, int width, int height, GLenum internal_format);
+  const RenderTarget* find(TargetId id) const;
+  // A framebuffer with both (allocated) targets attached, re-made when either is reallocated.
+  GLuint colorDepthFramebuffer(TargetId color, TargetId depth);
+  std::vector<std::string> names() const;  // of the allocated ones
 
  private:
-  std::map<std::string, RenderTarget> targets_;
+  std::array<RenderTarget, static_cast<size_t>(TargetId::Count)> targets_;
+  gl::Framebuffer color_depth_;
+  GLuint color_depth_textures_[2] = {0, 0};
 };
 
 }  // namespace sky

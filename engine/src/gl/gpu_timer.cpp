@@ -1,38 +1,78 @@
 #include "gl/gpu_timer.h"
 
-#include <stdexcept>
-
 namespace sky::gl {
 
-void GpuTimers::begin(const std::string& pass) {
-  if (!open_.empty()) throw std::logic_error("GpuTimers: " + pass + " begins inside " + open_);
-  auto it = queries_.find(pass);
-  if (it == queries_.end()) it = queries_.emplace(pass, createQuery(GL_TIME_ELAPSED)).first;
-  open_ = pass;
-  if (synchronous_) glFinish();  // earlier work must not be billed to this pass
-  start_ = std::chrono::steady_clock::now();
-  glBeginQuery(GL_TIME_ELAPSED, it->second.id());
-}
-
-void GpuTimers::end() {
-  if (open_.empty()) throw std::logic_error("GpuTimers::end without begin");
-  glEndQuery(GL_TIME_ELAPSED);
-  if (synchronous_) glFinish();
-  const double cpu_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
-  frame_.push_back({open_, queries_.at(open_).id(), synchronous_ ? cpu_ms : 0.0});
-  open_.clear();
-}
-
-std::vector<PassTiming> GpuTimers::collect() {
-  std::vector<PassTiming> out;
-  for (const Pending& p : frame_) {
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(p.query, GL_QUERY_RESULT, &ns);  // blocks until available
-    out.push_back({p.name, static_cast<double>(ns) * 1e-6, p.cpu_ms});
+void GpuTimers::beginFrame(size_t passes) {
+  if (mode_ == TimingMode::Off) return;
+  if (passes != passes_) {
+    for (Frame& f : frames_) {
+      f.queries.clear();
+      f.used.assign(passes, false);
+      for (size_t i = 0; i < passes; ++i) f.queries.push_back(createQuery(GL_TIME_ELAPSED));
+      f.pending = false;
+    }
+    latest_ms_.assign(passes, 0.0);
+    passes_ = passes;
   }
-  frame_.clear();
-  return out;
+  harvest();
+  current_ = (current_ + 1) % kFrames;
+  Frame& f = frames_[current_];
+  f.pending = false;  // still in flight after kFrames frames (a slow GPU): its times are dropped
+  f.used.assign(passes_, false);
+}
+
+void GpuTimers::begin(size_t pass) {
+  if (mode_ == TimingMode::Off) return;
+  if (mode_ == TimingMode::Synchronous) {
+    glFinish();  // earlier work must not be billed to this pass
+    start_ = std::chrono::steady_clock::now();
+  }
+  glBeginQuery(GL_TIME_ELAPSED, frames_[current_].queries[pass].id());
+}
+
+double GpuTimers::end(size_t pass) {
+  if (mode_ == TimingMode::Off) return 0.0;
+  glEndQuery(GL_TIME_ELAPSED);
+  Frame& f = frames_[current_];
+  f.used[pass] = true;
+  f.pending = true;
+  if (mode_ != TimingMode::Synchronous) return 0.0;
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+}
+
+double GpuTimers::gpuMs(size_t pass) {
+  if (mode_ == TimingMode::Off) return 0.0;
+  if (mode_ == TimingMode::Synchronous) {
+    Frame& f = frames_[current_];
+    GLuint64 ns = 0;
+    if (f.used[pass]) glGetQueryObjectui64v(f.queries[pass].id(), GL_QUERY_RESULT, &ns);
+    return static_cast<double>(ns) * 1e-6;
+  }
+  return latest_ms_[pass];
+}
+
+// Reads every pending frame whose queries have all finished, oldest first.
+void GpuTimers::harvest() {
+  for (size_t k = 1; k <= kFrames; ++k) {
+    Frame& f = frames_[(current_ + k) % kFrames];
+    if (!f.pending) continue;
+    bool ready = true;
+    for (size_t i = 0; i < passes_ && ready; ++i) {
+      if (!f.used[i]) continue;
+      GLint available = 0;
+      glGetQueryObjectiv(f.queries[i].id(), GL_QUERY_RESULT_AVAILABLE, &available);
+      ready = available != 0;
+    }
+    if (!ready) continue;
+    for (size_t i = 0; i < passes_; ++i) {
+      if (!f.used[i]) continue;
+      GLuint64 ns = 0;
+      glGetQueryObjectui64v(f.queries[i].id(), GL_QUERY_RESULT, &ns);
+      latest_ms_[i] = static_cast<double>(ns) * 1e-6;
+    }
+    f.pending = false;
+  }
 }
 
 }  // namespace sky::gl

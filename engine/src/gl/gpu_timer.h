@@ -1,42 +1,44 @@
 #pragma once
-// Per-pass GPU timing with GL_TIME_ELAPSED queries, plus CPU wall time of the same span
-// measured after glFinish (llvmpipe's timer queries measure the rasterizer only, so both are
-// reported). One query object per pass name, reused frame after frame.
+// Per-pass timing of a frame, by the pass's position in the plan (no names per frame):
+//  synchronous: glFinish before and after each pass, so the wall time (cpu_ms) covers the pass's
+//    execution, and its GL_TIME_ELAPSED (gpu_ms) of this very frame;
+//  queries: GL_TIME_ELAPSED only, never waited for: each frame reports the newest finished
+//    frame's times (a few frames old), so an interactive host does not stall.
+// llvmpipe's timer queries measure the rasterizer only (docs/llvmpipe.md): both are reported.
+#include <array>
 #include <chrono>
-#include <map>
-#include <string>
 #include <vector>
 
 #include "gl/handles.h"
 
 namespace sky::gl {
 
-struct PassTiming {
-  std::string name;
-  double gpu_ms = 0;
-  double cpu_ms = 0;
-};
+enum class TimingMode { Off, Queries, Synchronous };
 
 class GpuTimers {
  public:
-  // When `synchronous`, end() calls glFinish so cpu_ms covers the pass's execution; the
-  // interactive demo turns that off and reads the GPU time only.
-  explicit GpuTimers(bool synchronous) : synchronous_(synchronous) {}
-  void begin(const std::string& pass);
-  void end();
-  // Waits for this frame's queries and returns the timings in pass order; starts a new frame.
-  std::vector<PassTiming> collect();
+  explicit GpuTimers(TimingMode mode) : mode_(mode) {}
+  TimingMode mode() const { return mode_; }
+  // A new frame of `passes` timed passes (a different count drops the pending queries).
+  void beginFrame(size_t passes);
+  void begin(size_t pass);
+  // Ends pass `pass`; returns its wall time in ms (synchronous mode; 0 otherwise).
+  double end(size_t pass);
+  // GPU ms of pass `pass`: this frame's (synchronous) or the newest finished frame's (queries).
+  double gpuMs(size_t pass);
 
  private:
-  struct Pending {
-    std::string name;
-    GLuint query;
-    double cpu_ms;
+  static constexpr size_t kFrames = 4;  // frames in flight for queries mode
+  struct Frame {
+    std::vector<Query> queries;
+    std::vector<bool> used;
+    bool pending = false;
   };
-  bool synchronous_;
-  std::map<std::string, Query> queries_;
-  std::vector<Pending> frame_;
-  std::string open_;
+  void harvest();
+  TimingMode mode_;
+  std::array<Frame, kFrames> frames_;
+  size_t current_ = 0, passes_ = 0;
+  std::vector<double> latest_ms_;
   std::chrono::steady_clock::time_point start_;
 };
 

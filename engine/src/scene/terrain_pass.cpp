@@ -1,36 +1,47 @@
 #include "scene/terrain_pass.h"
 
-#include <stdexcept>
+#include <cmath>
 
-#include "frame/bindings.h"
+#include "frame/pass_context.h"
 
 namespace sky {
 
-void runTerrainPass(PassContext& ctx, const PlannedPass& pass) {
-  const Scene& scene = ctx.scene;
-  RenderTarget& color = ctx.targets.get("scene_color", scene.width, scene.height, GL_RGBA32F);
-  RenderTarget& depth = ctx.targets.getDepth("scene_depth", scene.width, scene.height);
-  glNamedFramebufferTexture(color.framebuffer.id(), GL_DEPTH_ATTACHMENT, depth.texture.id(), 0);
-  if (glCheckNamedFramebufferStatus(color.framebuffer.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("terrain: colour + depth framebuffer is incomplete");
-  }
-  const GLuint program = fragmentProgram(ctx, pass);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, color.framebuffer.id());
-  glViewport(0, 0, scene.width, scene.height);
+void runTerrainPass(PassContext& ctx) {
+  const TerrainDesc& t = ctx.content.terrain;
+  const FrameTarget& f = ctx.frame;
+  RenderTarget& depth = ctx.targets.get(TargetId::SceneDepth, f.width, f.height, GL_DEPTH_COMPONENT32F);
+  ctx.frame.depth_texture = depth.texture.id();
+  // The terrain excludes host geometry (frame_plan.cpp): the frame's colour is the radiance
+  // target, drawn with the terrain's depth attached (the sky pass then samples the depth through
+  // a colour-only framebuffer: no feedback loop).
+  const GLuint fb = ctx.targets.colorDepthFramebuffer(TargetId::Radiance, TargetId::SceneDepth);
+  // The grid centred on the camera's ground point, snapped to whole cells of the world plane.
+  const double e = t.extent_m / t.cells;
+  const double gx = ctx.view.ground_world.x, gy = ctx.view.ground_world.y;
+  contract::TerrainParams params{};
+  for (int c = 0; c < 3; ++c) params.albedo[static_cast<size_t>(c)] = static_cast<float>(t.albedo[c]);
+  params.cells = t.cells;
+  params.extent = static_cast<float>(t.extent_m);
+  params.height_scale = static_cast<float>(t.height_m);
+  params.grid[0] = static_cast<float>(std::round(gx / e) * e - gx);
+  params.grid[1] = static_cast<float>(std::round(gy / e) * e - gy);
+  params.grid[2] = static_cast<float>(gx);
+  params.grid[3] = static_cast<float>(gy);
+  ctx.blocks.set(params);
+
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb);
+  glViewport(f.x, f.y, f.width, f.height);
   const float clear_color[4] = {0, 0, 0, 0};
   const float clear_depth = 1.0f;
-  glClearNamedFramebufferfv(color.framebuffer.id(), GL_COLOR, 0, clear_color);
-  glClearNamedFramebufferfv(color.framebuffer.id(), GL_DEPTH, 0, &clear_depth);
+  glClearNamedFramebufferfv(fb, GL_COLOR, 0, clear_color);
+  glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &clear_depth);
+  glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glUseProgram(program);
-  glProgramUniform1i(program, 4, scene.terrain.cells);  // terrain.vert: locations 4-6
-  glProgramUniform1f(program, 5, static_cast<float>(scene.terrain.extent_m));
-  glProgramUniform1f(program, 6, static_cast<float>(scene.terrain.height_m));
-  glProgramUniform3f(program, 3, static_cast<float>(scene.terrain.albedo[0]), static_cast<float>(scene.terrain.albedo[1]),
-                     static_cast<float>(scene.terrain.albedo[2]));
+  glDepthMask(GL_TRUE);
+  glUseProgram(ctx.program());
   glBindVertexArray(ctx.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 6 * scene.terrain.cells * scene.terrain.cells);
+  glDrawArrays(GL_TRIANGLES, 0, 6 * t.cells * t.cells);
   glDisable(GL_DEPTH_TEST);
 }
 

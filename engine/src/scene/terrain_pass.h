@@ -1,9 +1,8 @@
 #pragma once
-// terrain: the demo's opaque geometry (shaders/scene/terrain.{vert,frag}) into "scene_color"
-// (RGBA32F physical radiance) with its depth in "scene_depth" (DEPTH_COMPONENT32F), which the
-// sky pass composites with aerial perspective.
-#include "frame/pass_context.h"
-
+// terrain: the demo's procedural height field (shaders/scene/terrain.vert, terrain.frag) into the
+// frame's colour (radiance) and scene_depth, lit by the sun (shadowed by the clouds) and the
+// irradiance LUT; the sky pass composites aerial perspective over it.
 namespace sky {
-void runTerrainPass(PassContext& ctx, const PlannedPass& pass);
+struct PassContext;
+void runTerrainPass(PassContext& ctx);
 }  // namespace sky

@@ -267,6 +267,14 @@ void validateClouds(const CloudsDesc& c) {
 void validateCamera(const CameraDesc& c) { checkAll(cameraTable(), c, "camera"); }
 void validateSun(const SunDesc& s) { checkAll(sunTable(), s, "sun"); }
 
+void validateSky(const SkyDesc& s) { checkAll(skyTable(), s, "sky"); }
+void validateTerrain(const TerrainDesc& t) { checkAll(terrainTable(), t, "terrain"); }
+void validateSkyMarch(const SkyMarchQuality& q) { checkAll(skyMarchTable(), q, "sky_march"); }
+void validateExposure(const ExposureDesc& e) { checkAll(exposureTable(), e, "exposure"); }
+void validateAtmosphereDesc(const AtmosphereDesc& a) {
+  if (a.preset.empty() && a.file.empty()) fail("atmosphere needs a preset or a file");
+}
+
 void validateScene(const Scene& s) {
   checkAll(sceneTable(), s, "");
   checkRelations(s);

@@ -13,11 +13,13 @@ enum class Projection { Perspective, Equirect };
 struct AtmosphereDesc {
   std::string preset = "earth";  // a name from luts/atmospheres/, or
   std::string file;              // a JSON atmosphere file (wins over preset when set)
+  bool operator==(const AtmosphereDesc&) const = default;
 };
 
 struct SunDesc {
   double zenith_deg = 60.0;   // [0, 180]
   double azimuth_deg = 0.0;   // [-360, 360], from +X towards +Y
+  bool operator==(const SunDesc&) const = default;
 };
 
 struct CameraDesc {
@@ -26,12 +28,14 @@ struct CameraDesc {
   double heading_deg = 30.0;  // azimuth the camera looks towards, same frame as the sun
   double pitch_deg = 10.0;    // elevation of the view axis above the horizon, [-90, 90]
   double fov_deg = 70.0;      // vertical field of view, [1, 179]
+  bool operator==(const CameraDesc&) const = default;
 };
 
 // Quality knobs of the brute-force single-scattering march.
 struct SkyMarchQuality {
   int primary_steps = 32;  // [1, 1024]
   int light_steps = 8;     // [1, 256]
+  bool operator==(const SkyMarchQuality&) const = default;
 };
 
 // How the sky is computed.
@@ -84,6 +88,7 @@ struct SkyDesc {
   MultipleScatteringModel multiple_scattering = MultipleScatteringModel::Directional;
   bool sun_disc = true;
   AtmosphereQuality quality;
+  bool operator==(const SkyDesc&) const = default;
 };
 
 // A procedural terrain (the demo's opaque geometry): a height field of `cells` x `cells` quads
@@ -94,10 +99,12 @@ struct TerrainDesc {
   double extent_m = 40000;     // [10, 1e6]
   double height_m = 1500;      // [0, 1e4]
   double albedo[3] = {0.13, 0.11, 0.08};  // at (680, 550, 440) nm, [0, 1]
+  bool operator==(const TerrainDesc&) const = default;
 };
 
 struct ExposureDesc {
   double ev100 = 14.0;  // exposure value at ISO 100; scale = 1 / (1.2 * 2^EV100) on luminance
+  bool operator==(const ExposureDesc&) const = default;
 };
 
 // Volumetric clouds (docs/clouds.md, the model both the GPU passes and the CPU reference follow;
@@ -161,6 +168,7 @@ struct Scene {
   ExposureDesc exposure;
   CloudsDesc clouds;
   int width = 640, height = 360;  // [1, 8192]
+  bool operator==(const Scene&) const = default;
 };
 
 void validateScene(const Scene& scene);
@@ -168,6 +176,11 @@ void validateScene(const Scene& scene);
 void validateClouds(const CloudsDesc& clouds);
 void validateCamera(const CameraDesc& camera);
 void validateSun(const SunDesc& sun);
+void validateSky(const SkyDesc& sky);
+void validateTerrain(const TerrainDesc& terrain);
+void validateSkyMarch(const SkyMarchQuality& quality);
+void validateExposure(const ExposureDesc& exposure);
+void validateAtmosphereDesc(const AtmosphereDesc& atmosphere);  // a preset or a file named
 // The checks that need the atmosphere: clouds.top_m below its top (altitude of the top above
 // the ground, m). validateScene cannot make them; the renderer and sky-ref call this too.
 void validateSceneAgainstAtmosphere(const Scene& scene, double atmosphere_top_altitude_m);

@@ -1,0 +1,17 @@
+// The block files of shaders/contract, included by contract.h (declarations) and reflection.h
+// (member lists): add a new block file here once.
+#include "../../../shaders/contract/atmosphere_block.glsl"
+#include "../../../shaders/contract/view_block.glsl"
+#include "../../../shaders/contract/post_block.glsl"
+#include "../../../shaders/contract/cloud_block.glsl"
+#include "../../../shaders/contract/passes/transmittance_lut.glsl"
+#include "../../../shaders/contract/passes/multiple_scattering_lut.glsl"
+#include "../../../shaders/contract/passes/irradiance_lut.glsl"
+#include "../../../shaders/contract/passes/sky_view_lut.glsl"
+#include "../../../shaders/contract/passes/aerial_perspective_lut.glsl"
+#include "../../../shaders/contract/passes/sky.glsl"
+#include "../../../shaders/contract/passes/terrain.glsl"
+#include "../../../shaders/contract/passes/cloud_noise.glsl"
+#include "../../../shaders/contract/passes/cloud_reprojection.glsl"
+#include "../../../shaders/contract/passes/cloud_sampling.glsl"
+#include "../../../shaders/contract/passes/lighting.glsl"
