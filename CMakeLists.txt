@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sky VERSION 0.1.0 LANGUAGES C CXX)
+project(sky VERSION 0.2.0 LANGUAGES C CXX)
 
 # Real-time sky and cloud engine (sky::engine) and its double-precision CPU reference (sky::ref).
 option(SKY_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
@@ -33,6 +33,38 @@ if(SKY_BUILD_GL)
   add_subdirectory(engine)
   add_subdirectory(demo)
 endif()
+
+# The package: `cmake --install build --prefix P`, then find_package(sky 0.2 CONFIG REQUIRED)
+# with sky_DIR=P/lib/cmake/sky (or P on CMAKE_PREFIX_PATH). Relocatable: no path of the source
+# or build tree is in it (tests/install checks that).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(SKY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sky)
+set(SKY_INSTALL_SHADERDIR ${CMAKE_INSTALL_DATADIR}/sky/shaders)
+set(SKY_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/sky/data)
+set(SKY_INSTALL_ATMOSPHEREDIR ${CMAKE_INSTALL_DATADIR}/sky/atmospheres)
+set(SKY_INSTALLED_TARGETS sky_model sky_ref sky-ref)
+if(SKY_BUILD_GL)
+  list(APPEND SKY_INSTALLED_TARGETS sky_engine sky_glad sky-render sky-demo)
+  install(DIRECTORY engine/include/sky DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY shaders/ DESTINATION ${SKY_INSTALL_SHADERDIR})
+endif()
+install(DIRECTORY luts/model/include/sky DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY luts/reference/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sky/reference FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY luts/model/include/sky/model/ DESTINATION ${SKY_INSTALL_SHADERDIR}/model FILES_MATCHING PATTERN "*.glsl")
+install(DIRECTORY luts/data/ DESTINATION ${SKY_INSTALL_DATADIR})
+install(DIRECTORY luts/atmospheres/ DESTINATION ${SKY_INSTALL_ATMOSPHEREDIR})
+install(TARGETS ${SKY_INSTALLED_TARGETS} EXPORT skyTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT skyTargets NAMESPACE sky:: DESTINATION ${SKY_INSTALL_CMAKEDIR})
+configure_package_config_file(engine/cmake/skyConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/skyConfig.cmake
+  INSTALL_DESTINATION ${SKY_INSTALL_CMAKEDIR}
+  PATH_VARS SKY_INSTALL_SHADERDIR SKY_INSTALL_DATADIR SKY_INSTALL_ATMOSPHEREDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/skyConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skyConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/skyConfigVersion.cmake
+  DESTINATION ${SKY_INSTALL_CMAKEDIR})
 if(SKY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -9,6 +9,16 @@ target_link_libraries(sky_cli_args PRIVATE sky_warnings)
 add_executable(sky-render src/sky_render.cpp)
 target_link_libraries(sky-render PRIVATE sky::engine sky_cli_args sky_warnings nlohmann_json::nlohmann_json)
 
+# sky-demo is a host like any other: its own GL calls (the window screenshot) go through a
+# loader of its own, not the engine's.
+set(SKY_DEMO_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${SKY_DEMO_GLAD_DIR}/src/gl.c ${SKY_DEMO_GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=4.5 --out-path ${SKY_DEMO_GLAD_DIR} c
+  COMMENT "Generating sky-demo's glad2 GL 4.5 core loader")
+add_library(sky_demo_glad STATIC ${SKY_DEMO_GLAD_DIR}/src/gl.c)
+target_include_directories(sky_demo_glad PUBLIC ${SKY_DEMO_GLAD_DIR}/include)
+
 add_executable(sky-demo src/sky_demo.cpp)
-target_link_libraries(sky-demo PRIVATE sky::engine sky_cli_args sky_warnings glfw PkgConfig::IMGUI
+target_link_libraries(sky-demo PRIVATE sky::engine sky_demo_glad sky_cli_args sky_warnings glfw PkgConfig::IMGUI
   ${CMAKE_DL_LIBS})

@@ -4,16 +4,21 @@
 include(model/cmake/embed_files.cmake)
 file(GLOB SKY_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/src/*.cpp)
 file(GLOB SKY_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt
-  ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv ${CMAKE_CURRENT_SOURCE_DIR}/atmospheres/*.json
-  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.glsl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv ${CMAKE_CURRENT_SOURCE_DIR}/atmospheres/*.json)
 sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp FUNCTION sky::model::embeddedModelFiles
   BASE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${SKY_MODEL_FILES})
-add_library(sky_model STATIC ${SKY_MODEL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp)
+# The GLSL both languages compile sits beside its C++ header (sky/model/lut_mapping.h includes
+# it); shaders include it as "model/<file>".
+file(GLOB SKY_MODEL_GLSL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/include/sky/model/*.glsl)
+sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/model_shaders.cpp FUNCTION sky::model::embeddedModelShaders
+  BASE ${CMAKE_CURRENT_SOURCE_DIR}/model/include/sky FILES ${SKY_MODEL_GLSL})
+add_library(sky_model STATIC ${SKY_MODEL_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/model_shaders.cpp)
 add_library(sky::model ALIAS sky_model)
 set_target_properties(sky_model PROPERTIES EXPORT_NAME model OUTPUT_NAME sky_model)
 target_include_directories(sky_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/model/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(sky_model PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE sky_warnings)
+target_link_libraries(sky_model PUBLIC nlohmann_json::nlohmann_json glm::glm PRIVATE $<BUILD_INTERFACE:sky_warnings>)
 
 # sky::ref: the double-precision CPU reference (media, phase functions, estimators) and the
 # sky-ref tool. Depends on the model, never on the engine.
@@ -23,7 +28,7 @@ add_library(sky::ref ALIAS sky_ref)
 set_target_properties(sky_ref PROPERTIES EXPORT_NAME ref OUTPUT_NAME sky_ref)
 target_include_directories(sky_ref PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/sky>)
-target_link_libraries(sky_ref PUBLIC sky_model Threads::Threads PRIVATE sky_warnings OpenImageIO::OpenImageIO)
+target_link_libraries(sky_ref PUBLIC sky_model Threads::Threads PRIVATE $<BUILD_INTERFACE:sky_warnings> OpenImageIO::OpenImageIO)
 
 file(GLOB SKY_REF_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 add_executable(sky-ref ${SKY_REF_TOOL_SOURCES})

@@ -17,3 +17,11 @@ add_test(NAME layers.includes_and_links COMMAND ${CMAKE_COMMAND} -DROOT=${PROJEC
   "-DREF_LINKS=$<JOIN:$<TARGET_PROPERTY:sky_ref,LINK_LIBRARIES>,|>"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 set_tests_properties(layers.includes_and_links PROPERTIES LABELS "fast;layers")
+
+# The installed package, moved, builds and runs the host example with the trees out of reach.
+if(SKY_BUILD_GL)
+  add_test(NAME install.relocated_host_example
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+            -DCMAKE_GENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+  set_tests_properties(install.relocated_host_example PROPERTIES LABELS "install" TIMEOUT 900)
+endif()

@@ -8,6 +8,8 @@
 // cloud field, A/D turn, Q/E down/up (speed grows with altitude), PageUp/PageDown multiply the
 // altitude. Arrows move the sun. F12 writes a screenshot (the physical EXR, the tone-mapped PNG,
 // and the window with its UI), Esc quits.
+#include <glad/gl.h>  // the demo's own loader (before GLFW, which then includes no GL header)
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -209,6 +211,9 @@ int run(int argc, char** argv) {
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
+  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
+    throw std::runtime_error("sky-demo: could not load GL 4.5 core functions");
+  }
   int status = 0;
   {
     auto context = sky::createHostContext(glfwProc);

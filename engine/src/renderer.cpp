@@ -1,5 +1,7 @@
 #include "sky/renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "atmosphere/atmosphere_params.h"
@@ -62,11 +64,18 @@ struct PlanKey {
   bool operator==(const PlanKey&) const = default;
 };
 
-// The inputs the sky-view LUT was built for.
+// The inputs the sky-view LUT was built for. A view whose camera altitude and sun zenith differ
+// from them by less than the LUT can show (1 mm or 1e-6 of the altitude, 1e-6 rad: changes of
+// order 1e-6 in a LUT accurate to ~1e-3) reuses it: a turning camera's matrices give its
+// position back with rounding noise, which must not rebuild the LUT every frame.
 struct SkyViewKey {
   long long atmosphere_version = -1;
   double camera_altitude_m = -1, sun_zenith_rad = -1;
-  bool operator==(const SkyViewKey&) const = default;
+  bool serves(const SkyViewKey& o) const {
+    return atmosphere_version == o.atmosphere_version &&
+           std::abs(camera_altitude_m - o.camera_altitude_m) <= std::max(1e-3, 1e-6 * o.camera_altitude_m) &&
+           std::abs(sun_zenith_rad - o.sun_zenith_rad) <= 1e-6;
+  }
 };
 
 }  // namespace
@@ -174,7 +183,7 @@ struct Renderer::Impl {
       case PassSchedule::AtmosphereChange: return built_atmosphere_version != atmosphere_version;
       case PassSchedule::SkyViewChange:
         return built_atmosphere_version != atmosphere_version ||
-               !(built_sky_view == SkyViewKey{atmosphere_version, v.camera_altitude_m, v.sun_zenith_rad});
+               !built_sky_view.serves(SkyViewKey{atmosphere_version, v.camera_altitude_m, v.sun_zenith_rad});
       case PassSchedule::CloudSeedChange:
         return p.id == PassId::CloudNoise ? clouds.volumes.noise_seed != content.clouds.seed
                                           : clouds.volumes.weather_seed != content.clouds.seed;
@@ -466,7 +475,7 @@ SunLight Renderer::sunLight(const glm::dvec3& world_position_m) {
     throw std::logic_error("sunLight: render a frame first (the atmosphere LUTs are not built)");
   }
   gl::StateGuard guard;
-  return m.lighting.sun(world_position_m, m.content, m.atmosphere_block, m.view, m.luts, m.clouds, m.blocks, m.shaders);
+  return m.lighting.sun(world_position_m, m.content, m.atmosphere, m.view, m.luts, m.clouds, m.blocks, m.shaders);
 }
 
 SkyAmbient Renderer::skyAmbient(const glm::dvec3& world_position_m) {
@@ -475,7 +484,7 @@ SkyAmbient Renderer::skyAmbient(const glm::dvec3& world_position_m) {
     throw std::logic_error("skyAmbient: render a frame first (the atmosphere LUTs are not built)");
   }
   gl::StateGuard guard;
-  return m.lighting.ambient(world_position_m, m.content, m.atmosphere_block, m.view, m.luts, m.blocks, m.shaders);
+  return m.lighting.ambient(world_position_m, m.content, m.atmosphere, m.view, m.luts, m.blocks, m.shaders);
 }
 
 HostLightingResources Renderer::lightingResources() const {
@@ -548,6 +557,8 @@ std::vector<std::string> passesDue(Renderer& r, const View& view) {
   }
   return out;
 }
+
+long long planBuilds(const Renderer& r) { return RendererTesting::impl(r).plan_version; }
 
 }  // namespace testing
 }  // namespace sky

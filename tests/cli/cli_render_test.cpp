@@ -48,12 +48,21 @@ TEST_F(CliRenderTest, WritesExrPngAndStats) {
   std::ifstream in(path("s.json"));
   const nlohmann::json stats = nlohmann::json::parse(in);
   EXPECT_EQ(stats["backend"], "egl-surfaceless");
-  // A steady frame of the LUT method: the LUTs were built in the warm-up frame.
-  ASSERT_EQ(stats["plan"].size(), 2u);
-  EXPECT_EQ(stats["plan"][0]["name"], "sky");
-  EXPECT_EQ(stats["plan"][0]["defines"]["SKY_EQUIRECT"], "1");
-  EXPECT_EQ(stats["plan"][0]["defines"]["SKY_PER_PIXEL_MARCH"], "0");
-  EXPECT_EQ(stats["plan"][1]["name"], "tonemap");
+  // The plan: the LUTs on their changes, the sky and the tone mapping every frame; a steady frame
+  // runs only those two (the LUTs were built in the warm-up frame).
+  ASSERT_EQ(stats["plan"].size(), 6u);
+  const nlohmann::json& sky = stats["plan"][4];
+  EXPECT_EQ(sky["name"], "sky");
+  EXPECT_EQ(sky["schedule"], "every_frame");
+  EXPECT_EQ(sky["defines"]["SKY_EQUIRECT"], "1");
+  EXPECT_EQ(sky["defines"]["SKY_PER_PIXEL_MARCH"], "0");
+  EXPECT_EQ(stats["plan"][0]["schedule"], "atmosphere_change");
+  EXPECT_EQ(stats["plan"][3]["name"], "sky_view_lut");
+  EXPECT_EQ(stats["plan"][3]["schedule"], "sky_view_change");
+  EXPECT_EQ(stats["plan"][5]["name"], "tonemap");
+  ASSERT_EQ(stats["passes"].size(), 2u);
+  EXPECT_EQ(stats["passes"][0]["name"], "sky");
+  EXPECT_EQ(stats["passes"][1]["name"], "tonemap");
   EXPECT_GT(stats["passes"][0]["gpu_ms"].get<double>(), 0.0);
   // No temporary file is left beside the outputs.
   for (const auto& e : fs::directory_iterator(dir_)) {
@@ -65,8 +74,9 @@ TEST_F(CliRenderTest, ExrOnlyPlansNoTonemap) {
   ASSERT_EQ(render(kSmallScene + " --stats " + path("s.json") + " --out " + path("a.exr")), 0);
   std::ifstream in(path("s.json"));
   const nlohmann::json stats = nlohmann::json::parse(in);
-  ASSERT_EQ(stats["plan"].size(), 1u);
-  EXPECT_EQ(stats["plan"][0]["name"], "sky");
+  for (const nlohmann::json& p : stats["plan"]) EXPECT_NE(p["name"], "tonemap");
+  ASSERT_EQ(stats["passes"].size(), 1u);
+  EXPECT_EQ(stats["passes"][0]["name"], "sky");
 }
 
 TEST_F(CliRenderTest, RebuildLutsTimesEveryLutPass) {

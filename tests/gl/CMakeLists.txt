@@ -6,7 +6,7 @@ file(GLOB SKY_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The reference cache (SKY_REFERENCE_CACHE_DIR) comes with sky_test_reference (tests/support).
 add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
 target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_ref sky_test_reference sky_warnings GTest::gtest)
+target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_warnings GTest::gtest)
 # Wall-time ratios (the reprojection's cost test) run alone: with ctest -j they would share the
 # two cores with another llvmpipe process and measure the contention, not the passes.
 set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenIsAtLeastEightTimesCheaperAt320x180")
@@ -24,12 +24,12 @@ gtest_discover_tests(sky_gl_tests TEST_PREFIX "egl-device." TEST_FILTER "Context
   PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=egl-device" LABELS "gl" DISCOVERY_TIMEOUT 60)
 
 # Shader lint, part 1: glslangValidator on every stage file (includes resolved with -l; the
-# model's shared GLSL under luts/model, included as "model/...").
+# model's shared GLSL under luts/model/include/sky/model, included as "model/...").
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 file(GLOB_RECURSE SKY_SHADER_STAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
   ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 foreach(stage ${SKY_SHADER_STAGES})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/shaders ${stage})
-  add_test(NAME "glslang.${rel}" COMMAND ${GLSLANG_VALIDATOR} -l -I${PROJECT_SOURCE_DIR}/luts ${stage})
+  add_test(NAME "glslang.${rel}" COMMAND ${GLSLANG_VALIDATOR} -l -I${PROJECT_SOURCE_DIR}/luts/model/include/sky ${stage})
   set_tests_properties("glslang.${rel}" PROPERTIES LABELS "lint")
 endforeach()

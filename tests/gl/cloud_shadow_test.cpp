@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud_sun_depth.h"
 #include "cloud_test_scene.h"
 #include "gl_test_env.h"
 #include "reference/cloud_scene.h"
@@ -99,17 +100,7 @@ class CloudShadowTest : public GlTest {
         const ref::Vec3 p{t * d.x, t * d.y, h0 + t * d.z};  // world frame
         const ref::Vec3 n{p.x / R, p.y / R, (R + p.z) / R};
         const double mu_g = n.x * sd.x + n.y * sd.y + n.z * sd.z;
-        // Sun ray from the ground point (radius R, cosine mu_g) to the spheres R + bottom, R + top.
-        const auto exit = [&](double H) { return -R * mu_g + std::sqrt(R * R * mu_g * mu_g + H * (2 * R + H)); };
-        const double u0 = exit(bottom), u1 = exit(top);
-        const int steps = static_cast<int>(std::ceil((u1 - u0) / 2.0));
-        const double du = (u1 - u0) / steps;
-        double tau = 0;
-        for (int k = 0; k < steps; ++k) {
-          const double u = u0 + (k + 0.5) * du;
-          tau += field.sigmaT({p.x + u * sd.x, p.y + u * sd.y, p.z + u * sd.z}) * du;
-        }
-        g.tau.push_back(tau);
+        g.tau.push_back(cloudSunOpticalDepth(field, p, sd, R, bottom, top));
         const ref::Spectrum T_view =
             ref::transmittanceBetween(atm, {0, 0, R + h0}, {p.x, p.y, R + p.z});
         const ref::Spectrum T_sun = ref::transmittanceToTop(atm, R, mu_g);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reference/gauss_legendre.h"
 #include "reference/geometry.h"
 
 namespace sky::test {
@@ -61,8 +62,36 @@ std::vector<ReferenceQuery> aerialQueries(const ref::Atmosphere& atm, const Aeri
   return q;
 }
 
+std::vector<LightingNode> lightingNodes() {
+  const ref::GaussLegendreRule rule = ref::gaussLegendre(kLightingMu);
+  std::vector<LightingNode> nodes;
+  for (int half = 0; half < 2; ++half) {
+    for (size_t i = 0; i < rule.x.size(); ++i) {
+      // [-1, 1] -> [0, 1] (upper hemisphere) or [-1, 0] (lower): mu = (x + 1) / 2 - half.
+      const double mu = 0.5 * (rule.x[i] + 1.0) - half;
+      for (int k = 0; k < kLightingPhi; ++k) {
+        // Each azimuth node stands for itself and its mirror image across the sun's plane.
+        const double dphi = std::numbers::pi / kLightingPhi;
+        nodes.push_back({mu, 180.0 * (k + 0.5) / kLightingPhi, 0.5 * rule.w[i] * 2.0 * dphi});
+      }
+    }
+  }
+  return nodes;
+}
+
+std::vector<ReferenceQuery> lightingQueries() {
+  std::vector<ReferenceQuery> q;
+  for (const LightingCase& c : kLightingCases) {
+    for (const LightingNode& n : lightingNodes()) {
+      q.push_back({c.altitude_m, c.sun_zenith_deg, std::acos(n.mu) * 180.0 / std::numbers::pi, n.phi_deg});
+    }
+  }
+  return q;
+}
+
 std::vector<NamedQueries> allReferenceQuerySets(const ref::Atmosphere& earth) {
   return {{"sky-accuracy-earth", accuracyQueries()},
+          {"lighting-earth", lightingQueries()},
           {"sky-extremes-earth", extremesQueries()},
           {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})}};
 }

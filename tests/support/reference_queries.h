@@ -33,6 +33,20 @@ inline const std::vector<double> kAerialDistances = {2000.0, 10000.0, 25000.0};
 // queries[0]: from the camera; queries[k + 1]: from the point at kAerialDistances[k] onwards.
 std::vector<ReferenceQuery> aerialQueries(const ref::Atmosphere& atm, const AerialCase& c);
 
+// lighting_test: the sky seen from a point, for its SH and irradiance. Per case: 2 x kLightingMu
+// Gauss-Legendre zenith cosines (split at the horizon) x kLightingPhi azimuths over 0..180 deg
+// from the sun (midpoints; the sky is symmetric about the sun's plane).
+inline constexpr int kLightingMu = 12, kLightingPhi = 12;
+struct LightingCase {
+  double altitude_m, sun_zenith_deg;
+};
+inline const std::vector<LightingCase> kLightingCases = {{300, 30}, {300, 80}, {8000, 60}};
+struct LightingNode {
+  double mu, phi_deg, weight;  // weight: the solid angle the node stands for over the full sphere
+};
+std::vector<LightingNode> lightingNodes();
+std::vector<ReferenceQuery> lightingQueries();
+
 // Every set with its cache name, for the fixture.
 struct NamedQueries {
   std::string name;

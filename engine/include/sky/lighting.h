@@ -26,6 +26,11 @@ struct SunLight {
 //   Y_4..8 = 1.092548 xy, 1.092548 yz, 0.315392 (3z^2 - 1), 1.092548 xz, 0.546274 (x^2 - y^2).
 struct SkyAmbient {
   std::array<glm::dvec3, 9> sh{};
+  // The irradiance on the upper and the lower face of a horizontal surface at the point (its own
+  // zenith), integrated from the same directions without the SH's truncation: the SH's
+  // irradiance(up) differs from irradiance_up by up to ~35% at altitude, where a bright lit ground
+  // and the horizon band leak through degree 2 (tests/gl/lighting_test.cpp).
+  glm::dvec3 irradiance_up{0.0}, irradiance_down{0.0};
   // Irradiance on a surface of unit normal n (world frame), E(n) = int L(w) max(n.w, 0) dw, from
   // the SH by the clamped-cosine convolution (Ramamoorthi and Hanrahan 2001: factors pi, 2pi/3,
   // pi/4 for degrees 0, 1, 2).
@@ -40,6 +45,12 @@ struct HostLightingResources {
   unsigned aerial_perspective_transmittance = 0;  // sampler3D: rgb transmittance to the slice
   double aerial_perspective_distance_m = 0;  // the last slice's distance from the camera
 };
+
+// The matrix that takes the engine's channel radiance (680, 550, 440 nm samples) to linear sRGB
+// scaled so that Y is luminance in cd m^-2 (the three samples read as a piecewise-linear
+// spectrum, integrated with the CIE 1931 2-degree functions): what the engine's tone mapping
+// applies first, and what a host's own tone mapping needs (column-major, glm).
+glm::dmat3 radianceToLinearSrgb();
 
 // GLSL 4.50 the host pastes after its #version line: uniforms sky_aerial_inscatter,
 // sky_aerial_transmittance (sampler3D) and sky_aerial_max_distance (float) that the host binds

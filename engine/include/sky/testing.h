@@ -32,5 +32,7 @@ unsigned lutTexture(const Renderer& renderer, const std::string& name);
 void invalidateLuts(Renderer& renderer);
 // The names of the passes the next frame of `view` would run (the plan less what is up to date).
 std::vector<std::string> passesDue(Renderer& renderer, const View& view);
+// How many times the renderer has built a frame plan.
+long long planBuilds(const Renderer& renderer);
 
 }  // namespace sky::testing

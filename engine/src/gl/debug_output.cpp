@@ -30,7 +30,7 @@ std::atomic<int>& errorCounter() {
 }
 
 void initializeGl(LoaderFn get_proc, bool debug) {
-  const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc));
+  const int version = skyGladLoadGL(reinterpret_cast<GLADloadfunc>(get_proc));
   if (version == 0) throw std::runtime_error("could not load GL entry points through the backend");
   if (GLAD_VERSION_MAJOR(version) < 4 ||
       (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5)) {

@@ -1,8 +1,7 @@
 #include "gl/gl_state.h"
 
+#include <algorithm>
 #include <string>
-
-#include "contract/contract.h"
 
 namespace sky::gl {
 namespace {
@@ -22,7 +21,7 @@ GLint get(GLenum e) {
 GLint drawBufferCount() {
   GLint n = 0;
   glGetIntegerv(GL_MAX_DRAW_BUFFERS, &n);
-  return n;
+  return std::min(n, kMaxDrawBuffers);
 }
 
 void setEnabled(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }
@@ -49,7 +48,6 @@ GlState GlState::capture() {
   s.pixel_unpack_buffer = get(GL_PIXEL_UNPACK_BUFFER_BINDING);
   s.draw_indirect_buffer = get(GL_DRAW_INDIRECT_BUFFER_BINDING);
   s.dispatch_indirect_buffer = get(GL_DISPATCH_INDIRECT_BUFFER_BINDING);
-  s.texture_units.resize(contract::UNIT_COUNT);
   for (int u = 0; u < contract::UNIT_COUNT; ++u) {
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + u));
     TextureUnit& t = s.texture_units[static_cast<size_t>(u)];
@@ -60,7 +58,6 @@ GlState GlState::capture() {
     t.sampler = get(GL_SAMPLER_BINDING);
   }
   glActiveTexture(static_cast<GLenum>(s.active_texture));
-  s.image_units.resize(contract::IMAGE_COUNT);
   for (int i = 0; i < contract::IMAGE_COUNT; ++i) {
     ImageUnit& m = s.image_units[static_cast<size_t>(i)];
     const GLuint k = static_cast<GLuint>(i);
@@ -71,7 +68,6 @@ GlState GlState::capture() {
     glGetIntegeri_v(GL_IMAGE_BINDING_ACCESS, k, &m.access);
     glGetIntegeri_v(GL_IMAGE_BINDING_FORMAT, k, &m.format);
   }
-  s.uniform_bindings.resize(contract::BLOCK_COUNT);
   for (int i = 0; i < contract::BLOCK_COUNT; ++i) {
     BufferBinding& b = s.uniform_bindings[static_cast<size_t>(i)];
     const GLuint k = static_cast<GLuint>(i);
@@ -99,8 +95,6 @@ GlState GlState::capture() {
   s.dither = glIsEnabled(GL_DITHER);
   s.primitive_restart = glIsEnabled(GL_PRIMITIVE_RESTART);
   const GLint n = drawBufferCount();
-  s.blend.resize(static_cast<size_t>(n));
-  s.color_mask.resize(static_cast<size_t>(4 * n));
   for (GLint i = 0; i < n; ++i) {
     s.blend[static_cast<size_t>(i)] = glIsEnabledi(GL_BLEND, static_cast<GLuint>(i));
     glGetBooleani_v(GL_COLOR_WRITEMASK, static_cast<GLuint>(i), &s.color_mask[static_cast<size_t>(4 * i)]);
@@ -183,7 +177,8 @@ void GlState::restore() const {
   setEnabled(GL_SAMPLE_MASK, sample_mask);
   setEnabled(GL_DITHER, dither);
   setEnabled(GL_PRIMITIVE_RESTART, primitive_restart);
-  for (size_t i = 0; i < blend.size(); ++i) {
+  const size_t n = static_cast<size_t>(drawBufferCount());
+  for (size_t i = 0; i < n; ++i) {
     const GLuint k = static_cast<GLuint>(i);
     blend[i] ? glEnablei(GL_BLEND, k) : glDisablei(GL_BLEND, k);
     glColorMaski(k, color_mask[4 * i], color_mask[4 * i + 1], color_mask[4 * i + 2], color_mask[4 * i + 3]);

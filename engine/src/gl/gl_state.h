@@ -2,12 +2,17 @@
 // The GL state a host can have set and a frame of the engine changes: captured before the
 // engine's work, reset to what the passes assume, and restored after, so the host's state
 // survives every frame (tests/gl/gl_state_test.cpp compares a longer list before and after).
+#include <array>
 #include <string>
 #include <vector>
 
+#include "contract/contract.h"
 #include "gl/gl.h"
 
 namespace sky::gl {
+
+// Fixed-size, so a capture allocates nothing (a camera-only frame allocates nothing at all).
+inline constexpr int kMaxDrawBuffers = 8;  // what GL 4.5 guarantees
 
 struct GlState {
   struct TextureUnit {
@@ -23,16 +28,16 @@ struct GlState {
   GLint draw_framebuffer = 0, read_framebuffer = 0, program = 0, program_pipeline = 0, vertex_array = 0;
   GLint active_texture = 0, array_buffer = 0, uniform_buffer = 0, shader_storage_buffer = 0;
   GLint pixel_pack_buffer = 0, pixel_unpack_buffer = 0, draw_indirect_buffer = 0, dispatch_indirect_buffer = 0;
-  std::vector<TextureUnit> texture_units;  // units 0 .. contract::UNIT_COUNT - 1
-  std::vector<ImageUnit> image_units;      // 0 .. contract::IMAGE_COUNT - 1
-  std::vector<BufferBinding> uniform_bindings;  // 0 .. contract::BLOCK_COUNT - 1
+  std::array<TextureUnit, contract::UNIT_COUNT> texture_units;
+  std::array<ImageUnit, contract::IMAGE_COUNT> image_units;
+  std::array<BufferBinding, contract::BLOCK_COUNT> uniform_bindings;
   GLint pack[6] = {}, unpack[6] = {};  // alignment, row length, image height, skip rows, pixels, images
   GLint viewport[4] = {}, scissor_box[4] = {};
   GLboolean scissor_test = 0, depth_test = 0, depth_mask = 0, cull_face = 0, stencil_test = 0, depth_clamp = 0;
   GLboolean rasterizer_discard = 0, framebuffer_srgb = 0, polygon_offset_fill = 0, multisample = 0,
             sample_mask = 0, dither = 0, primitive_restart = 0;
-  std::vector<GLboolean> blend;  // per draw buffer
-  std::vector<GLboolean> color_mask;  // 4 per draw buffer
+  std::array<GLboolean, kMaxDrawBuffers> blend{};           // per draw buffer
+  std::array<GLboolean, 4 * kMaxDrawBuffers> color_mask{};  // 4 per draw buffer
   GLint blend_src_rgb = 0, blend_dst_rgb = 0, blend_src_alpha = 0, blend_dst_alpha = 0;
   GLint blend_equation_rgb = 0, blend_equation_alpha = 0;
   GLfloat blend_color[4] = {};

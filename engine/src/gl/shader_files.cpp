@@ -10,7 +10,7 @@
 #include "sky/model/embedded_file.h"
 
 namespace sky::model {
-std::span<const EmbeddedFile> embeddedModelFiles();  // luts/CMakeLists.txt: includes model/*.glsl
+std::span<const EmbeddedFile> embeddedModelShaders();  // luts/CMakeLists.txt: "model/*.glsl"
 }
 
 namespace sky::gl {
@@ -29,18 +29,14 @@ std::optional<std::string> ShaderFiles::read(const std::string& rel) const {
     }
   }
   if (auto bytes = model::findEmbedded(embeddedShaders(), rel)) return std::string(*bytes);
-  if (rel.starts_with("model/")) {
-    if (auto bytes = model::findEmbedded(model::embeddedModelFiles(), rel)) return std::string(*bytes);
-  }
+  if (auto bytes = model::findEmbedded(model::embeddedModelShaders(), rel)) return std::string(*bytes);
   return std::nullopt;
 }
 
 std::vector<std::string> ShaderFiles::compiledIn() {
   std::vector<std::string> out;
   for (const model::EmbeddedFile& f : embeddedShaders()) out.emplace_back(f.path);
-  for (const model::EmbeddedFile& f : model::embeddedModelFiles()) {
-    if (f.path.starts_with("model/") && f.path.ends_with(".glsl")) out.emplace_back(f.path);
-  }
+  for (const model::EmbeddedFile& f : model::embeddedModelShaders()) out.emplace_back(f.path);
   std::sort(out.begin(), out.end());
   return out;
 }

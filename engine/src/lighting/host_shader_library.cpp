@@ -2,6 +2,7 @@
 #include <string>
 
 #include "gl/shader_files.h"
+#include "post/spectral_to_srgb.h"
 #include "sky/lighting.h"
 
 namespace sky {
@@ -22,6 +23,15 @@ std::string hostShaderLibrary() {
       "  return applyAerialPerspective(surface_radiance, screen_uv, distance_m, sky_aerial_max_distance);\n"
       "}\n";
   return text;
+}
+
+glm::dmat3 radianceToLinearSrgb() {
+  const SpectralToSrgb m = channelSpectralToSrgb();
+  glm::dmat3 out;
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) out[col][row] = m.m[row][col];
+  }
+  return out;
 }
 
 }  // namespace sky

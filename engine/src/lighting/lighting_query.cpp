@@ -31,11 +31,11 @@ void LightingQuery::ensureResult() {
   glTextureStorage2D(result_.id(), 1, GL_RGBA32F, kResultWidth, 1);
 }
 
-SunLight LightingQuery::sun(const glm::dvec3& world, const Scene& content, const contract::AtmosphereBlock& atmosphere,
+SunLight LightingQuery::sun(const glm::dvec3& world, const Scene& content, const model::Atmosphere& atmosphere,
                             const FrameView& view, const AtmosphereLuts& luts, const CloudResources& clouds,
                             UniformBlocks& blocks, gl::ShaderCache& shaders) {
   ensureResult();
-  contract::LightingParams p = pointParams(world, view, atmosphere.bottom_radius);
+  contract::LightingParams p = pointParams(world, view, atmosphere.bottom_radius_m);
   p.clouds = content.clouds.enabled && clouds.volumes.weather ? 1 : 0;
   blocks.set(p);
   blocks.bindAll();
@@ -59,16 +59,16 @@ SunLight LightingQuery::sun(const glm::dvec3& world, const Scene& content, const
   out.direction = sunDirectionWorld(content.sun);
   out.atmosphere_transmittance = {r.pixels[0], r.pixels[1], r.pixels[2]};
   out.cloud_transmittance = r.pixels[3];
-  const glm::dvec3 E(atmosphere.solar_irradiance[0], atmosphere.solar_irradiance[1], atmosphere.solar_irradiance[2]);
+  const glm::dvec3 E(atmosphere.solar_irradiance[0], atmosphere.solar_irradiance[1], atmosphere.solar_irradiance[2]);  // double: the model's
   out.irradiance = E * out.atmosphere_transmittance * out.cloud_transmittance;
   return out;
 }
 
 SkyAmbient LightingQuery::ambient(const glm::dvec3& world, const Scene& content,
-                                  const contract::AtmosphereBlock& atmosphere, const FrameView& view,
+                                  const model::Atmosphere& atmosphere, const FrameView& view,
                                   const AtmosphereLuts& luts, UniformBlocks& blocks, gl::ShaderCache& shaders) {
   ensureResult();
-  contract::LightingParams p = pointParams(world, view, atmosphere.bottom_radius);
+  contract::LightingParams p = pointParams(world, view, atmosphere.bottom_radius_m);
   p.march_steps = content.sky.quality.per_pixel_steps;
   blocks.set(p);
   blocks.bindAll();
@@ -82,9 +82,12 @@ SkyAmbient LightingQuery::ambient(const glm::dvec3& world, const Scene& content,
   glUseProgram(program);
   glDispatchCompute(1, 1, 1);
   glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
-  const Image r = readTextureRegion(result_.id(), 0, 0, 9, 1, 3);
+  const Image r = readTextureRegion(result_.id(), 0, 0, 11, 1, 3);
+  const auto at = [&](size_t k) { return glm::dvec3(r.pixels[3 * k], r.pixels[3 * k + 1], r.pixels[3 * k + 2]); };
   SkyAmbient out;
-  for (size_t k = 0; k < 9; ++k) out.sh[k] = {r.pixels[3 * k], r.pixels[3 * k + 1], r.pixels[3 * k + 2]};
+  for (size_t k = 0; k < 9; ++k) out.sh[k] = at(k);
+  out.irradiance_up = at(9);
+  out.irradiance_down = at(10);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "gl/handles.h"
 #include "gl/shader_cache.h"
 #include "sky/lighting.h"
+#include "sky/model/atmosphere.h"
 #include "sky/scene.h"
 
 namespace sky {
@@ -20,11 +21,11 @@ inline constexpr const char* kLightingAmbientShader = "lighting/lighting_ambient
 class LightingQuery {
  public:
   // `view` is the last frame's: the point goes into its local frame.
-  SunLight sun(const glm::dvec3& world_position_m, const Scene& content, const contract::AtmosphereBlock& atmosphere,
+  SunLight sun(const glm::dvec3& world_position_m, const Scene& content, const model::Atmosphere& atmosphere,
                const FrameView& view, const AtmosphereLuts& luts, const CloudResources& clouds, UniformBlocks& blocks,
                gl::ShaderCache& shaders);
   SkyAmbient ambient(const glm::dvec3& world_position_m, const Scene& content,
-                     const contract::AtmosphereBlock& atmosphere, const FrameView& view, const AtmosphereLuts& luts,
+                     const model::Atmosphere& atmosphere, const FrameView& view, const AtmosphereLuts& luts,
                      UniformBlocks& blocks, gl::ShaderCache& shaders);
 
  private:

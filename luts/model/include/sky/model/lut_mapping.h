@@ -1,6 +1,6 @@
 #pragma once
-// The LUT parameterizations of luts/model/lut_mapping.glsl (and the SH basis of
-// luts/model/sh_basis.glsl) compiled as C++ in double, so
+// The LUT parameterizations of lut_mapping.glsl beside this header (and the SH basis of
+// sh_basis.glsl) compiled as C++ in double, so
 // the CPU bakes and the tests address exactly the texels the GPU passes write.
 #include <algorithm>
 #include <cmath>
@@ -18,8 +18,8 @@ using std::max;
 using std::sqrt;
 
 #define LUT_FN inline
-#include "../../../lut_mapping.glsl"
-#include "../../../sh_basis.glsl"
+#include "lut_mapping.glsl"
+#include "sh_basis.glsl"
 #undef LUT_FN
 
 }  // namespace sky::model::lut
