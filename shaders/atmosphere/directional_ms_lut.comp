@@ -4,7 +4,7 @@
 // spherically symmetric atmosphere the radiance arriving at a point depends on its altitude h, the
 // sun's mu_s and the direction in the local frame; this LUT keeps, per (h, mu_s) texel, that
 // direction dependence as the 10 azimuth-even real SH of degree <= 3 (sh_basis.glsl), for unit
-// solar irradiance. One dispatch per order n (uniform `order`):
+// solar irradiance. One dispatch per order n (`params.order`):
 //   n = 1: L1(w) = int_0^d T sum_i rho_i sigma_s,i p_i(w . s) T_sun dt + T (albedo/pi) mu_g T_sun(ground)
 //   n > 1: L_n(w) = int_0^d T J_n(x_t, w) dt + T (albedo/pi) E_{n-1}(ground),
 //          J_n from the SH of L_{n-1} at x_t by Funk-Hecke, E_{n-1} from it by the clamped cosine
@@ -14,34 +14,26 @@
 // A viewer's multiple-scattering source is J_{>=2}(d) = Funk-Hecke of `total`.
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
-#include "lut_mapping.glsl"
-#include "sh_basis.glsl"
+#include "model/lut_mapping.glsl"
+#include "model/sh_basis.glsl"
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 #include "planet_shadow.glsl"
 
 
-#ifndef COSINE_PANELS
-#define COSINE_PANELS 2
-#endif
-#ifndef AZIMUTH_CLUSTER
-#define AZIMUTH_CLUSTER 0
-#endif
-#ifndef HIGHER_PANELS
-#define HIGHER_PANELS 1
-#endif
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform image2DArray total;
-layout(binding = 1, rgba32f) uniform writeonly image2DArray order_out;
+// Gauss-Legendre panels per side of the horizon in cos(theta): order 1 (whose field in the
+// planet's shadow is concentrated in a narrow band at the horizon) gets two, higher orders one.
+const int COSINE_PANELS = 2, HIGHER_PANELS = 1;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
+layout(binding = IMAGE_OUT_1, rgba32f) uniform writeonly image2DArray order_out;
 layout(binding = UNIT_PREVIOUS_ORDER) uniform sampler2DArray previous_order;
-layout(location = 0) uniform int ray_steps;
-layout(location = 1) uniform int sqrt_directions;
-layout(location = 2) uniform int order;
+#include "../contract/passes/multiple_scattering_lut.glsl"
 
 void main() {
   const ivec3 size = imageSize(total);
@@ -59,12 +51,12 @@ void main() {
 
   // Directions: cos(theta) by 8 points on each side of the horizon's cosine (the field jumps
   // there, from sky to ground; below), phi on [0, pi] (the field is even in phi, so the half
-  // circle counts twice). `sqrt_directions` is the number of phi samples.
+  // circle counts twice). `params.sqrt_directions` is the number of phi samples.
   vec3 c[10];
   for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
   const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
-  const int n_phi = sqrt_directions;
-  const int panels = order == 1 ? COSINE_PANELS : HIGHER_PANELS;
+  const int n_phi = params.sqrt_directions;
+  const int panels = params.order == 1 ? COSINE_PANELS : HIGHER_PANELS;
   for (int i = 0; i < 16 * panels * n_phi; ++i) {
     const int node = i / n_phi;        // 8 panels per side: below the horizon, then above
     const int side = node / (8 * panels);
@@ -79,14 +71,8 @@ void main() {
     const float v = 0.5 * (1.0 + xg);
     const float span = side == 0 ? 1.0 + mu_h : 1.0 - mu_h;
     const float cos_t = side == 0 ? mu_h - span * v * v : mu_h + span * v * v;
-#if AZIMUTH_CLUSTER
-    const float tq = (float(i % n_phi) + 0.5) / float(n_phi);
-    const float phi = PI * tq * tq;
-    const float dir_weight = span * v * wg * 4.0 * PI * tq / float(n_phi);
-#else
     const float phi = PI * (float(i % n_phi) + 0.5) / float(n_phi);
     const float dir_weight = span * v * wg * 2.0 * PI / float(n_phi);
-#endif
     const float sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), cos_t);
     const float nu = dot(d, s);
@@ -97,8 +83,8 @@ void main() {
     // Uniform steps, in pieces where the ray crosses the edge of the planet's shadow
     // (planet_shadow.glsl): from a texel in the shadow the light comes from the lit part of the
     // ray beyond it, which whole-ray steps (37 km on a horizontal ray) step over.
-    const MarchPieces pieces = shadowPieces(o, h, d, s, D, ray_steps);
-    for (int k = 0; k < ray_steps; ++k) {
+    const MarchPieces pieces = shadowPieces(o, h, d, s, D, params.ray_steps);
+    for (int k = 0; k < params.ray_steps; ++k) {
       float t, dt;
       pieceStep(pieces, k, false, t, dt);
       const vec3 p = o + t * d;
@@ -115,7 +101,7 @@ void main() {
         }
       }
       vec3 source;
-      if (order == 1) {
+      if (params.order == 1) {
         source = single * lookupSunTransmittance(r, mu_sp);
       } else {
         const vec2 uv = multipleScatteringUvFromHMuS(Rg, Rt, hp, mu_sp, lut_size);
@@ -128,7 +114,7 @@ void main() {
     if (hits_ground) {
       const vec3 p = o + D * d;
       const float mu_g = dot(normalize(p), s);
-      const vec3 E = order == 1 ? lookupSunIrradiance(Rg, mu_g)
+      const vec3 E = params.order == 1 ? lookupSunIrradiance(Rg, mu_g)
                                 : shIrradianceUp(previous_order, multipleScatteringUvFromHMuS(Rg, Rt, 0.0, mu_g, lut_size));
       L += T * atmosphere.ground_albedo.rgb / PI * E;
     }
@@ -137,9 +123,9 @@ void main() {
 
   // Both images are stored as sh_encoding.glsl says: ln c_0, then c_k / c_0.
   vec3 t[10];
-  const vec3 t0_before = order == 1 ? vec3(0.0) : shDecodeC0(imageLoad(total, ivec3(texel, 0)).rgb);
+  const vec3 t0_before = params.order == 1 ? vec3(0.0) : shDecodeC0(imageLoad(total, ivec3(texel, 0)).rgb);
   for (int k = 0; k < 10; ++k) {
-    const vec3 before = order == 1 ? vec3(0.0) : k == 0 ? t0_before : t0_before * imageLoad(total, ivec3(texel, k)).rgb;
+    const vec3 before = params.order == 1 ? vec3(0.0) : k == 0 ? t0_before : t0_before * imageLoad(total, ivec3(texel, k)).rgb;
     t[k] = before + c[k];
   }
   imageStore(total, ivec3(texel, 0), vec4(shEncodeC0(t[0]), 1.0));

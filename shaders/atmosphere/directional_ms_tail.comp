@@ -9,11 +9,12 @@
 // c^N / c^{N-1} there approaches 1 and overestimated the twilight sky several-fold (measured).
 // One workgroup: a shared-memory reduction, then every invocation updates its share of texels.
 // All three images are stored as sh_encoding.glsl says (ln c_0, then c_k / c_0).
+#include "../contract/bindings.glsl"
 #include "sh_encoding.glsl"
 layout(local_size_x = 256) in;
-layout(binding = 0, rgba32f) uniform image2DArray total;
-layout(binding = 1, rgba32f) uniform readonly image2DArray last_order;      // c^N
-layout(binding = 2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
+layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
+layout(binding = IMAGE_OUT_1, rgba32f) uniform readonly image2DArray last_order;      // c^N
+layout(binding = IMAGE_IN_2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
 
 const float MAX_RATIO = 0.95;
 shared vec3 sum_last[256];

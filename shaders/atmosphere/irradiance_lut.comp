@@ -6,22 +6,21 @@
 // direct sun is not included (the ground
 // shader adds E_sun T_sun mu_s). The texels hold ln E (below).
 #include "../common/constants.glsl"
-#include "../common/bindings.glsl"
+#include "../contract/bindings.glsl"
 #include "../common/ray_sphere.glsl"
-#include "atmosphere_params.glsl"
+#include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "phase.glsl"
-#include "lut_mapping.glsl"
-#include "sh_basis.glsl"
+#include "model/lut_mapping.glsl"
+#include "model/sh_basis.glsl"
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 #include "multiple_scattering_lookup.glsl"
 #include "scattering_march.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D irradiance_lut;
-layout(location = 0) uniform int ray_steps;
-layout(location = 1) uniform int sqrt_directions;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D irradiance_lut;
+#include "../contract/passes/irradiance_lut.glsl"
 
 void main() {
   const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -36,7 +35,7 @@ void main() {
   // brightest just above it, towards the sun, where cosine-weighted directions put none below
   // 12 deg elevation and the ground came out 10-20% dark), n azimuths on [0, pi] (the field is
   // symmetric about the sun's vertical plane). E = int L mu dmu dphi = 4 int_0^1 int_0^pi L u^3 du dphi.
-  const int n = sqrt_directions;
+  const int n = params.sqrt_directions;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < n * n; ++i) {
     const float u = (float(i / n) + 0.5) / float(n);
@@ -46,7 +45,7 @@ void main() {
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), mu);
     bool hits_ground;
     const float D = viewRayLength(Rg + h, h, mu, hits_ground);
-    sum += (4.0 * u * u * u) * marchScattering(o, h, d, s, D, ray_steps).radiance;
+    sum += (4.0 * u * u * u) * marchScattering(o, h, d, s, D, params.ray_steps).radiance;
   }
   const vec3 E = sum * PI / float(n * n);
   // Stored as ln E (floored at 1e-35): filtered bilinearly, E is interpolated geometrically,

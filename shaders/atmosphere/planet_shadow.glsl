@@ -1,4 +1,4 @@
-// The planet's shadow on a ray, and march steps that resolve it. Needs atmosphere_params.glsl.
+// The planet's shadow on a ray, and march steps that resolve it. Needs contract/atmosphere_block.glsl.
 //
 // umbraInterval: the part of the ray o + t d inside the umbra of the sun's centre (behind the
 // terminator plane, p.s < 0, and within the cylinder |p - (p.s) s| < R about the sun's axis), as

@@ -8,16 +8,16 @@
 // [-pi/2, pi/2]; the part below the horizon (theta < theta_lo) is cut off, and the rest is
 // integrated by 2 x 8-point Gauss-Legendre (the reference's sun_disc.h does the same with 16
 // points). T from the transmittance LUT, which this pass follows.
-// RGBA32F: rgb = -ln <T> at (680, 550, 440) nm, a = mean cosine (below). Layout: lut_mapping.glsl
+// RGBA32F: rgb = -ln <T> at (680, 550, 440) nm, a = mean cosine (below). Layout: luts/model/include/sky/model/lut_mapping.glsl
 // (sunTransmittance*).
+#include "../contract/bindings.glsl"
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
-#include "../common/bindings.glsl"
-#include "atmosphere_params.glsl"
-#include "lut_mapping.glsl"
+#include "../contract/atmosphere_block.glsl"
+#include "model/lut_mapping.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
-layout(binding = 0, rgba32f) uniform writeonly image2D sun_transmittance_lut;
+layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
+layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D sun_transmittance_lut;
 layout(binding = UNIT_TRANSMITTANCE) uniform sampler2D transmittance_lut;
 
 vec3 transmittanceToTop(float r, float mu) {

@@ -21,8 +21,9 @@
 #include "atmosphere/atmosphere_params.h"
 #include "gl_test_env.h"
 #include "lut_reference_cache.h"
-#include "reference/lut_mapping.h"
+#include "sky/model/lut_mapping.h"
 #include "sky/renderer.h"
+#include "sky/testing.h"
 
 namespace sky::test {
 namespace {
@@ -52,7 +53,7 @@ TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
   ASSERT_TRUE(renderer.plan().has("irradiance_lut"));
   renderer.renderFrame();
   const int w = spec.gpu.irradiance_width, h = spec.gpu.irradiance_height;
-  const std::vector<float> px = readLutTexture(renderer.lutTexture("irradiance_lut"), w, h);
+  const std::vector<float> px = decodeLogLut(readLutTexture(sky::testing::lutTexture(renderer, "irradiance_lut"), w, h));
 
   const ref::Atmosphere atm = loadChannelAtmosphere(scene.atmosphere.preset, "");
   const LutReference ref_luts = lutReference(atm, spec);
@@ -70,7 +71,7 @@ TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
         ASSERT_TRUE(std::isfinite(got)) << "texel " << x << "," << y;
         const double e = want.at(x, y, c);
         if (std::getenv("SKY_LUT_TEST_VERBOSE") && c == 1) {
-          const ref::lut::vec2 hm = ref::lut::irradianceHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
+          const model::lut::vec2 hm = model::lut::irradianceHMuSFromUv(atm.bottom_radius_m, atm.top_radius_m,
                                                                    {(x + 0.5) / w, (y + 0.5) / h}, {w, h});
           std::printf("  texel %d,%d h %.0f m mu_s %+.4f: 550 nm gpu %.5g ref %.5g\n", x, y, hm.x, hm.y, got, e);
         }

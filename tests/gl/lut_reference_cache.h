@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -27,7 +28,7 @@
 
 #include <glad/gl.h>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/irradiance_lut.h"
 #include "reference/lut_file.h"
 #include "reference/multiple_scattering_lut.h"
@@ -94,7 +95,10 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
   const AtmosphereQuality& q = spec.gpu;
   std::ostringstream key;
   key.precision(17);
-  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v2|orders-all-default-grid-query-4gl-0.5H|ms " << q.multiple_scattering_size
+  const ref::GridResolution grid = lutReferenceSolverOptions().grid;  // the solver's grid is part of the key
+  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v2|orders-all-query-4gl-0.5H|grid " << grid.n_r << ","
+      << grid.n_mu_s << "," << grid.n_mu_half << "," << grid.n_phi << "," << grid.twilight_node_share << ","
+      << grid.twilight_knee_deg << "," << grid.mu_distance_share << "|ms " << q.multiple_scattering_size
       << " quad " << spec.ms_quadrature.cosines_per_side << "x" << spec.ms_quadrature.azimuths << "|irr "
       << q.irradiance_width << "x" << q.irradiance_height << "|sky " << q.sky_view_width << "x" << q.sky_view_height;
   for (const SkyViewCase& c : spec.sky_views) key << ";" << c.altitude_m << "," << c.sun_zenith_deg;
@@ -149,6 +153,27 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
 inline std::vector<float> readLutTexture(GLuint texture, int width, int height, int layers = 1) {
   std::vector<float> px(static_cast<size_t>(width) * height * layers * 4);
   glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+  return px;
+}
+
+// The irradiance LUT holds ln E per channel (shaders/atmosphere/irradiance_lut.comp): E = exp(rgb).
+inline std::vector<float> decodeLogLut(std::vector<float> px) {
+  for (size_t i = 0; i < px.size(); ++i) {
+    if (i % 4 != 3) px[i] = static_cast<float>(std::exp(static_cast<double>(px[i])));
+  }
+  return px;
+}
+
+// The directional multiple-scattering LUT holds per texel ln c_0 in layer 0 and c_k / c_0 in
+// layers 1..9 (shaders/atmosphere/sh_encoding.glsl): back to the coefficients c_k.
+inline std::vector<float> decodeShLut(std::vector<float> px, int width, int height, int layers) {
+  const size_t layer = static_cast<size_t>(width) * height * 4;
+  for (size_t i = 0; i < layer; ++i) {
+    if (i % 4 == 3) continue;
+    const double c0 = std::exp(static_cast<double>(px[i]));
+    px[i] = static_cast<float>(c0);
+    for (int k = 1; k < layers; ++k) px[k * layer + i] = static_cast<float>(c0 * px[k * layer + i]);
+  }
   return px;
 }
 

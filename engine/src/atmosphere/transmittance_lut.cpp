@@ -1,18 +1,22 @@
 #include "atmosphere/transmittance_lut.h"
 
-#include "frame/bindings.h"
+#include "frame/pass_context.h"
 
 namespace sky {
 
-void runTransmittanceLut(gl::ShaderCache& shaders, const TransmittanceLutQuality& q, LutTexture& lut,
-                         LutTexture& sun_lut) {
-  lut.ensure(q.width, q.height);
-  const GLuint program = shaders.program({"", "", "atmosphere/transmittance_lut.comp", {}});
-  glProgramUniform1i(program, 0, q.segments);
-  lut.dispatch(program);
-  sun_lut.ensure(q.width, q.height);
-  glBindTextureUnit(binding::kUnitTransmittance, lut.id());
-  sun_lut.dispatch(shaders.program({"", "", "atmosphere/sun_transmittance_lut.comp", {}}));
+void runTransmittanceLut(PassContext& ctx) {
+  const AtmosphereQuality& q = ctx.content.sky.quality;
+  LutTexture& lut = ctx.luts.transmittance;
+  lut.ensure(q.transmittance_width, q.transmittance_height);
+  contract::TransmittanceLutParams params{};
+  params.segments = q.transmittance_segments;
+  ctx.blocks.set(params);
+  lut.dispatch(ctx.program(0));
+  // The disc-averaged transmittance to the sun, from the LUT just written, at the same size.
+  LutTexture& sun = ctx.luts.sun_transmittance;
+  sun.ensure(q.transmittance_width, q.transmittance_height);
+  glBindTextureUnit(contract::UNIT_TRANSMITTANCE, lut.id());
+  sun.dispatch(ctx.program(1));
 }
 
 }  // namespace sky
