@@ -41,7 +41,8 @@ vec3 lookupTransmittanceAlong(float r, float mu, float d, bool ray_hits_ground) 
   const float r_d = clamp(sqrt(d * d + 2.0 * r * mu * d + r * r), atmosphere.bottom_radius, atmosphere.top_radius);
   const float mu_d = clamp((r * mu + d) / r_d, -1.0, 1.0);
   if (ray_hits_ground) {
-    return exp(-max(lookupOpticalDepthToTop(r, -mu) - lookupOpticalDepthToTop(r_d, -mu_d), vec3(0.0)));
+    // Both reversed rays go up; the one from the far point passes the start: tau(r_d, -mu_d) - tau(r, -mu).
+    return exp(-max(lookupOpticalDepthToTop(r_d, -mu_d) - lookupOpticalDepthToTop(r, -mu), vec3(0.0)));
   }
   return exp(-max(lookupOpticalDepthToTop(r, mu) - lookupOpticalDepthToTop(r_d, mu_d), vec3(0.0)));
 }

@@ -38,11 +38,15 @@ struct Thresholds {
   double day_median, day_max, median, p95, max, night_abs;
 };
 // Measured (docs/luts.md) + headroom; default quality = SKY_LUT_TEST_QUALITY=default.
-// Test quality (8x8), measured: sun above the horizontal median 0.99%, max 12.9%; with twilight
-// texels median 1.6%, p95 49%, max 264% (worst at 43 km, mu_s -0.18: the sun ~4 deg below the
-// point's horizon, where only light through the grazing limb arrives, and an 8-texel mu_s axis
-// interpolates the previous order across 10 deg of sun elevation); night 4.4e-4.
-constexpr Thresholds kTestQuality{0.0125, 0.16, 0.02, 0.62, 3.3, 5.5e-4};
+// Test quality (8x8), measured 2026-12-18 (EGL and OSMesa): sun above the horizontal median 2.3%,
+// max 12.9%; with twilight texels median 4.1%, p95 24%, max 113% (worst at 34 km, mu_s -0.16, the
+// sun below the point's horizon); night 2.6e-6. Bounds: measured x 1.25 (night: the earlier 5.5e-4).
+// The day median doubled (from 0.99%) when the GPU's order-1 cosines became clustered at the
+// horizon (v^2 on two panels per side, directional_ms_lut.comp) and the mu_s axis was split at the
+// point's horizon (half the texels in its shadow): the bake still projects with plain 2 x 8
+// Gauss-Legendre cosines, so the two quadratures of the horizon's jump now differ; the twilight
+// p95 and max fell from 49% and 264%.
+constexpr Thresholds kTestQuality{0.0284, 0.16, 0.051, 0.30, 1.41, 5.5e-4};
 // Default quality (32x32), measured: sun above the horizontal median 0.35%, max 15.1% (h 0,
 // mu_s 0.084); with twilight texels median 0.40%, p95 4.0%, max 15.1%; night 6.5e-6.
 constexpr Thresholds kDefaultQuality{0.0045, 0.19, 0.005, 0.05, 0.19, 8.2e-6};

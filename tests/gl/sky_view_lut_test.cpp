@@ -34,10 +34,13 @@ struct Thresholds {
   double median, p95, max, low_abs;
 };
 // One per case of lutTestSpec().sky_views.
-// Test quality (48x28, multiple scattering 8x8), measured: 100 m / 30 deg median 0.93%, p95 3.6%,
-// max 4.6%; 1 km / 80 deg 2.3%, 4.5%, 6.8%; 10 km / 94 deg (twilight) 325%, 576%, 923%: the GPU
-// is 3-10x too bright there (docs/luts.md); below 1e-4 of the max: 0.
-constexpr Thresholds kTestQuality[3] = {{0.012, 0.045, 0.058, 1e-4}, {0.029, 0.056, 0.085, 1e-4}, {4.1, 7.2, 11.5, 1e-4}};
+// Test quality (48x28, multiple scattering 8x8), measured 2026-12-18 (EGL; OSMesa within 0.1%
+// of these): 100 m / 30 deg median 0.75%, p95 3.8%, max 4.9%; 1 km / 80 deg 2.0%, 4.8%, 6.8%;
+// 10 km / 94 deg (twilight) 8.9%, 45%, 60% (it was 325%, 576%, 923% before the twilight changes:
+// the planet's shadow on the march, the log-encoded LUTs, the disc-averaged sun); below 1e-4 of
+// the max: 0. Bounds: the daytime ones as before (measured then with ~25% headroom, still met);
+// twilight: measured x 1.25 (margin for the drivers' float differences).
+constexpr Thresholds kTestQuality[3] = {{0.012, 0.045, 0.058, 1e-4}, {0.029, 0.056, 0.085, 1e-4}, {0.111, 0.56, 0.75, 1e-4}};
 // Default quality (192x108, multiple scattering 32x32), measured: 0.35%, 1.6%, 2.4%; 0.69%, 2.4%,
 // 3.5%; twilight 23.7%, 35.2%, 36.6%.
 constexpr Thresholds kDefaultQuality[3] = {{0.0044, 0.021, 0.030, 1e-4}, {0.0087, 0.031, 0.044, 1e-4}, {0.30, 0.44, 0.46, 1e-4}};

@@ -1,9 +1,11 @@
 #include "reference_queries.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "reference/gauss_legendre.h"
 #include "reference/geometry.h"
 
 namespace sky::test {
@@ -39,6 +41,52 @@ std::vector<ReferenceQuery> extremesQueries() {
   return q;
 }
 
+std::vector<ReferenceQuery> twilightQueries() {
+  std::vector<ReferenceQuery> q;
+  for (double alt : kTwilightAltitudes) {
+    for (double sun : kTwilightSunZeniths) {
+      const auto part = equirectHalf(alt, sun, kTwilightW, kTwilightH, kTwilightW / 2);
+      q.insert(q.end(), part.begin(), part.end());
+    }
+  }
+  return q;
+}
+
+double limbPitchDeg(double bottom_radius_m, double altitude_m) {
+  // The ray tangent to the sphere of radius R + kLimbAimM: elevation -acos((R + aim) / r).
+  return -std::acos((bottom_radius_m + kLimbAimM) / (bottom_radius_m + altitude_m)) * 180.0 / std::numbers::pi;
+}
+
+std::vector<ReferenceQuery> limbQueries(double bottom_radius_m) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  auto dir = [](double zenith, double azimuth) {
+    return std::array<double, 3>{std::sin(zenith) * std::cos(azimuth), std::sin(zenith) * std::sin(azimuth),
+                                 std::cos(zenith)};
+  };
+  std::vector<ReferenceQuery> q;
+  for (const LimbCase& c : kLimbCases) {
+    const double pitch = limbPitchDeg(bottom_radius_m, c.altitude_m);
+    // sceneCaptureView: forward from (zenith 90 - pitch, heading), right horizontal, up = right x forward.
+    const auto f = dir((90.0 - pitch) * kDeg, c.heading_deg * kDeg);
+    const std::array<double, 3> r{std::sin(c.heading_deg * kDeg), -std::cos(c.heading_deg * kDeg), 0.0};
+    const std::array<double, 3> u{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+    const double ty = std::tan(0.5 * c.fov_deg * kDeg), tx = ty * kLimbW / kLimbH;
+    for (int j = 0; j < kLimbH; ++j) {    // image rows top to bottom
+      for (int i = 0; i < kLimbW; ++i) {
+        const double x = (2.0 * (i + 0.5) / kLimbW - 1.0) * tx, y = (1.0 - 2.0 * (j + 0.5) / kLimbH) * ty;
+        std::array<double, 3> d{};
+        for (int k = 0; k < 3; ++k) d[static_cast<size_t>(k)] = f[static_cast<size_t>(k)] + x * r[static_cast<size_t>(k)] + y * u[static_cast<size_t>(k)];
+        const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        const double zenith = std::acos(std::clamp(d[2] / len, -1.0, 1.0)) / kDeg;
+        double azimuth = std::atan2(d[1], d[0]) / kDeg;  // from the sun's azimuth (0)
+        if (azimuth < 0) azimuth += 360.0;
+        q.push_back({c.altitude_m, c.sun_zenith_deg, zenith, azimuth});
+      }
+    }
+  }
+  return q;
+}
+
 std::vector<ReferenceQuery> aerialQueries(const ref::Atmosphere& atm, const AerialCase& c) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   const double view_zenith = (90.0 - c.pitch_deg) * kDeg;
@@ -61,9 +109,39 @@ std::vector<ReferenceQuery> aerialQueries(const ref::Atmosphere& atm, const Aeri
   return q;
 }
 
+std::vector<LightingNode> lightingNodes() {
+  const ref::GaussLegendreRule rule = ref::gaussLegendre(kLightingMu);
+  std::vector<LightingNode> nodes;
+  for (int half = 0; half < 2; ++half) {
+    for (size_t i = 0; i < rule.x.size(); ++i) {
+      // [-1, 1] -> [0, 1] (upper hemisphere) or [-1, 0] (lower): mu = (x + 1) / 2 - half.
+      const double mu = 0.5 * (rule.x[i] + 1.0) - half;
+      for (int k = 0; k < kLightingPhi; ++k) {
+        // Each azimuth node stands for itself and its mirror image across the sun's plane.
+        const double dphi = std::numbers::pi / kLightingPhi;
+        nodes.push_back({mu, 180.0 * (k + 0.5) / kLightingPhi, 0.5 * rule.w[i] * 2.0 * dphi});
+      }
+    }
+  }
+  return nodes;
+}
+
+std::vector<ReferenceQuery> lightingQueries() {
+  std::vector<ReferenceQuery> q;
+  for (const LightingCase& c : kLightingCases) {
+    for (const LightingNode& n : lightingNodes()) {
+      q.push_back({c.altitude_m, c.sun_zenith_deg, std::acos(n.mu) * 180.0 / std::numbers::pi, n.phi_deg});
+    }
+  }
+  return q;
+}
+
 std::vector<NamedQueries> allReferenceQuerySets(const ref::Atmosphere& earth) {
   return {{"sky-accuracy-earth", accuracyQueries()},
+          {"lighting-earth", lightingQueries()},
           {"sky-extremes-earth", extremesQueries()},
+          {"sky-twilight-earth", twilightQueries()},
+          {"sky-limb-earth", limbQueries(earth.bottom_radius_m)},
           {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})}};
 }
 

@@ -1,0 +1,95 @@
+// The scattering-orders solver (all orders, default grid) against the path tracer in twilight:
+// the sun 6-18 deg below the horizon, from the ground, 1 km and 10 km, and the limb from orbit
+// with the terminator across it. The path tracer runs kSeeds independent seeds; their spread
+// checks its standard error, which in twilight used to be underestimated (heavy-tailed
+// estimates: rare paths through the lit atmosphere far away), before the comparison uses it.
+//
+// Per case and wavelength, with L_k, s_k the seeds' estimates and standard errors:
+//   mean L = sum L_k / K, its sigma = sqrt(sum s_k^2) / K;
+//   the seeds' sample standard deviation over the rms s_k within [kSpreadLow, kSpreadHigh]
+//   (for K = 4 and honest errors, sd / sigma is chi(3) / sqrt(3): below 0.10 or above 2.5 with
+//   probability ~1e-3 and ~3e-4);
+//   |orders - mean L| <= 3 sigma, and sigma <= 1% of L (the comparison has teeth).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "sky/model/atmosphere_file.h"
+#include "reference/path_tracer.h"
+#include "reference/scattering_orders.h"
+
+namespace sky::ref {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr int kSeeds = 4;
+constexpr double kSpreadLow = 0.10, kSpreadHigh = 2.5;
+
+struct TwilightCase {
+  double altitude, sun_zenith, view_zenith, view_azimuth;
+  long samples;  // per seed
+};
+
+class OrdersVsPathTraceTwilightSlow : public ::testing::TestWithParam<TwilightCase> {
+ protected:
+  static void SetUpTestSuite() {
+    atm_ = std::make_unique<Atmosphere>(loadPreset("earth", {680, 550, 440}));
+    OrdersOptions o;
+    o.progress = true;
+    solver_ = std::make_unique<ScatteringOrdersSolver>(*atm_, o);
+  }
+  static void TearDownTestSuite() {
+    solver_.reset();
+    atm_.reset();
+  }
+  static std::unique_ptr<Atmosphere> atm_;
+  static std::unique_ptr<ScatteringOrdersSolver> solver_;
+};
+std::unique_ptr<Atmosphere> OrdersVsPathTraceTwilightSlow::atm_;
+std::unique_ptr<ScatteringOrdersSolver> OrdersVsPathTraceTwilightSlow::solver_;
+
+TEST_P(OrdersVsPathTraceTwilightSlow, AgreesWithin3SigmaOfSeedCheckedErrors) {
+  const TwilightCase c = GetParam();
+  const ViewQuery q{c.altitude, c.sun_zenith * kDeg, c.view_zenith * kDeg, c.view_azimuth * kDeg};
+  const SkyRadiance orders = solver_->radiance(q);
+  double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0}, var[3] = {0, 0, 0};
+  for (int k = 0; k < kSeeds; ++k) {
+    PathTraceOptions po;
+    po.samples = c.samples;
+    po.seed = 4000ull + static_cast<unsigned long long>(k);
+    const RadianceEstimate pt = pathTraceRadiance(*atm_, q, po);
+    for (size_t w = 0; w < 3; ++w) {
+      sum[w] += pt.radiance[w];
+      sum2[w] += pt.radiance[w] * pt.radiance[w];
+      var[w] += pt.std_error[w] * pt.std_error[w];
+    }
+  }
+  for (size_t w = 0; w < 3; ++w) {
+    const double L = sum[w] / kSeeds, sigma = std::sqrt(var[w]) / kSeeds;
+    const double sd = std::sqrt(std::max(sum2[w] - kSeeds * L * L, 0.0) / (kSeeds - 1));
+    const double spread = sd / std::sqrt(var[w] / kSeeds), d = orders.radiance[w] - L;
+    std::printf("case h=%g sz=%g vz=%g az=%g %g nm: orders %.7g pathtrace %.7g +- %.7g (%.2f%%), seeds' sd / sigma "
+                "%.2f, diff %+.3f%% (%+.2f sigma)\n",
+                c.altitude, c.sun_zenith, c.view_zenith, c.view_azimuth, atm_->wavelengths_nm[w], orders.radiance[w], L,
+                sigma, 100 * sigma / L, spread, 100 * d / L, d / sigma);
+    EXPECT_LE(sigma, 1e-2 * L) << "too few samples for a meaningful comparison";
+    EXPECT_GE(spread, kSpreadLow) << atm_->wavelengths_nm[w] << " nm: the seeds agree too well for their errors";
+    EXPECT_LE(spread, kSpreadHigh) << atm_->wavelengths_nm[w] << " nm: the standard error is underestimated";
+    EXPECT_LE(std::abs(d), 3 * sigma) << atm_->wavelengths_nm[w] << " nm";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Earth, OrdersVsPathTraceTwilightSlow,
+    ::testing::Values(TwilightCase{0, 96, 60, 0, 200000},           // ground, sun 6 deg below, towards it
+                      TwilightCase{0, 102, 60, 0, 200000},          // 12 deg below
+                      TwilightCase{0, 108, 60, 0, 200000},          // 18 deg below (astronomical)
+                      TwilightCase{1000, 99, 80, 30, 200000},       // 1 km
+                      TwilightCase{10000, 105, 80, 0, 200000},      // 10 km, deep twilight
+                      TwilightCase{36000e3, 90, 171.32, 90, 100000}));  // the limb from orbit, terminator
+
+}  // namespace
+}  // namespace sky::ref
