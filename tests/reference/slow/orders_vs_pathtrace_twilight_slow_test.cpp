@@ -84,8 +84,11 @@ TEST_P(OrdersVsPathTraceTwilightSlow, AgreesWithin3SigmaOfSeedCheckedErrors) {
 
 INSTANTIATE_TEST_SUITE_P(
     Earth, OrdersVsPathTraceTwilightSlow,
+    // Samples per seed: 2e5 gave sigma 0.14-0.48% at sun 96 deg and 0.41 / 3.3 / 4.3% at 102 deg
+    // (measured 2026-12-18); 102 deg gets 11x for sigma <= 1%. The deeper cases are sized alike and
+    // not yet run to completion (docs/reference.md).
     ::testing::Values(TwilightCase{0, 96, 60, 0, 200000},           // ground, sun 6 deg below, towards it
-                      TwilightCase{0, 102, 60, 0, 200000},          // 12 deg below
+                      TwilightCase{0, 102, 60, 0, 2200000},         // 12 deg below
                       TwilightCase{0, 108, 60, 0, 200000},          // 18 deg below (astronomical)
                       TwilightCase{1000, 99, 80, 30, 200000},       // 1 km
                       TwilightCase{10000, 105, 80, 0, 200000},      // 10 km, deep twilight
