@@ -8,6 +8,7 @@ if(SKY_BUILD_GL)
   add_subdirectory(gl)
   add_subdirectory(cli)
   add_subdirectory(bench)
+  add_subdirectory(golden)
 endif()
 
 # The layer rules: include lines of every source and the targets' link libraries.

@@ -263,7 +263,7 @@ struct Renderer::Impl {
       passDesc(pass.id).run(ctx);
       const double cpu_ms = timers.end(i);
       gl::pollErrors(pass.name.c_str());
-      times.push_back({passDesc(pass.id).name, 0.0, cpu_ms});
+      times.push_back({passDesc(pass.id).name, 0.0, cpu_ms, timers.fragmentInvocations(i), timers.computeInvocations(i)});
       if (pass.schedule == PassSchedule::AtmosphereChange) atmosphere_built = true;
       if (pass.id == PassId::SkyViewLut) built_sky_view = {atmosphere_version, view.camera_altitude_m, view.sun_zenith_rad};
     }

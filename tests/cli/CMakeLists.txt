@@ -3,7 +3,7 @@ set(SR $<TARGET_FILE:sky-render>)
 function(sky_render_fails name regex)
   add_test(NAME "cli.${name}" COMMAND ${SR} ${ARGN})
   # The message must name what was wrong; the exit status is checked by the wrapper below.
-  set_tests_properties("cli.${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS "cli")
+  set_tests_properties("cli.${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS "cli;fast")
 endfunction()
 sky_render_fails(unknown_flag "unknown argument '--bogus'" --bogus 1)
 sky_render_fails(width_range "--width must be in \\[1, 8192\\]" --width 0 --out x.exr)
@@ -20,12 +20,12 @@ sky_render_fails(nothing_to_write "nothing to write" --width 8)
 
 # Exit status of the same cases: non-zero (2 for usage errors).
 add_test(NAME cli.exit_status COMMAND ${CMAKE_COMMAND} -DSR=${SR} -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
-set_tests_properties(cli.exit_status PROPERTIES LABELS "cli")
+set_tests_properties(cli.exit_status PROPERTIES LABELS "cli;fast")
 
 add_executable(sky_cli_tests cli_render_test.cpp)
 target_link_libraries(sky_cli_tests PRIVATE sky::engine sky_warnings GTest::gtest_main)
 target_compile_definitions(sky_cli_tests PRIVATE SKY_RENDER_EXE="$<TARGET_FILE:sky-render>")
-gtest_discover_tests(sky_cli_tests PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sky_cli_tests PROPERTIES LABELS "cli;fast" DISCOVERY_TIMEOUT 60)
 
 # sky-demo opens a real GLFW window under Xvfb, renders a few frames and writes a screenshot.
 find_program(XVFB_RUN xvfb-run)
@@ -33,5 +33,5 @@ if(XVFB_RUN)
   add_test(NAME demo.xvfb_screenshot
     COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DDEMO=$<TARGET_FILE:sky-demo>
             -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/demo-smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_smoke.cmake)
-  set_tests_properties(demo.xvfb_screenshot PROPERTIES LABELS "cli;gl" TIMEOUT 120)
+  set_tests_properties(demo.xvfb_screenshot PROPERTIES LABELS "cli;gl;fast" TIMEOUT 120)
 endif()

@@ -9,7 +9,7 @@ target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src
 target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_warnings GTest::gtest)
 # Wall-time ratios (the reprojection's cost test) run alone: with ctest -j they would share the
 # two cores with another llvmpipe process and measure the contention, not the passes.
-set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenIsAtLeastEightTimesCheaperAt320x180")
+set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenShadesTwelveTimesFewerAndRunsFourTimesFasterAt320x180")
 foreach(backend egl osmesa)
   gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "-${SKY_GL_TIMED_TESTS}"
     PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" FIXTURES_REQUIRED reference_cache

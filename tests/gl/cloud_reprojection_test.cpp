@@ -2,8 +2,9 @@
 // static camera the resolved layer becomes each pixel's mean of its own fresh samples: after N
 // frames it is the full-resolution march (same jitter, to float rounding), and with jitter on
 // its error against a converged high-step march falls with the frames. A turned camera and a
-// moved field reject/clamp the history instead of ghosting. The plan marches 1/N of the
-// samples and allocates history only with reprojection on; the frame is >= 8x cheaper at 1/16.
+// moved field reject/clamp the history instead of ghosting. The march runs 1 pixel in N (fragment
+// invocations counted by the driver) and history is allocated only with reprojection on; at
+// 1/16 the cloud passes are >= 4x faster in wall time (the 8x target is sky-bench's).
 // Scenes are 160x90 with few steps (llvmpipe is slow).
 #include <algorithm>
 #include <cmath>
@@ -109,27 +110,41 @@ bool allocated(const Renderer& r, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-TEST_F(CloudReprojectionTest, PlanMarchesOnePixelInNAndOnlyReprojectionAllocatesHistory) {
+// Shader invocations of a pass in the frame just rendered, as the driver counted them
+// (ARB_pipeline_statistics_query).
+long long invocationsOf(const std::vector<PassTime>& times, std::string_view name) {
+  for (const PassTime& t : times) {
+    if (t.name == name) return std::max(t.fragment_invocations, 0LL) + std::max(t.compute_invocations, 0LL);
+  }
+  return 0;
+}
+
+// The driver's count of march invocations is the measurement; the planner's samples_per_pixel is
+// printed beside it. Drivers count whole 2x2 quads (and llvmpipe whole raster tiles), so a count
+// is bounded below by the pixels shaded, not equal to them: on llvmpipe a 17 x 9 target counts 304
+// invocations for 153 pixels. What holds exactly is that the resolve, a full-resolution pass over
+// the same raster, counts what the full-resolution march counts, and that the 1-in-N march
+// shades at least its ceil(17/b) x ceil(9/b) block pixels and falls with N.
+TEST_F(CloudReprojectionTest, MarchRunsOnePixelPerBlockAndOnlyReprojectionAllocatesHistory) {
   Renderer& r = renderer();
   Scene s = staticScene(0);
-  s.width = 17;  // blocks that do not divide the image
+  s.width = 17;
   s.height = 9;
   r.setScene(s);
-  const long long full = samplesOf(r.plan(), "cloud_march");
-  ASSERT_GT(full, 0);
   EXPECT_FALSE(r.plan().has("cloud_reprojection"));
-  r.renderFrame();
+  const std::vector<PassTime> full_times = r.renderFrame();
+  ASSERT_GE(full_times.front().fragment_invocations, 0) << "the driver has no pipeline statistics";
+  const long long full = invocationsOf(full_times, "cloud_march");
+  std::printf("full resolution: cloud_march %lld invocations\n", full);
+  EXPECT_GE(full, 17 * 9);
   EXPECT_FALSE(allocated(r, "cloud_history")) << "reprojection off allocates no history";
   EXPECT_FALSE(allocated(r, "cloud_blue_noise")) << "the full-resolution march samples step midpoints";
+  long long previous = full;
   for (const int n : {1, 4, 16}) {
     s.clouds.quality.reprojection = true;
     s.clouds.quality.reprojection_pixels = n;
     r.setScene(s);
     const FramePlan& plan = r.plan();
-    std::printf("reprojection 1/%-2d: cloud_march %lld samples per pixel (full %lld), plan:\n%s\n", n,
-                samplesOf(plan, "cloud_march"), full, n == 16 ? plan.toJson().c_str() : "(as above)");
-    EXPECT_EQ(samplesOf(plan, "cloud_march"), (full + n - 1) / n);
-    EXPECT_EQ(samplesOf(plan, "cloud_reprojection"), 0);
     // The resolve runs after the march and before the composite.
     std::vector<std::string> order;
     for (const PlannedPass& p : plan.passes) order.push_back(p.name);
@@ -138,7 +153,19 @@ TEST_F(CloudReprojectionTest, PlanMarchesOnePixelInNAndOnlyReprojectionAllocates
     ASSERT_NE(march + 1, order.end());
     EXPECT_EQ(*(march + 1), "cloud_reprojection");
     EXPECT_EQ(*(march + 2), "sky");
-    r.renderFrame();
+    const std::vector<PassTime> times = r.renderFrame();
+    const long long marched = invocationsOf(times, "cloud_march"), resolved = invocationsOf(times, "cloud_reprojection");
+    const int b = n == 1 ? 1 : n == 4 ? 2 : 4;
+    std::printf("reprojection 1/%-2d: cloud_march %lld invocations (planner: %lld samples per pixel), "
+                "cloud_reprojection %lld\n", n, marched, samplesOf(plan, "cloud_march"), resolved);
+    EXPECT_GE(marched, static_cast<long long>((17 + b - 1) / b) * ((9 + b - 1) / b)) << "1/" << n;
+    if (n == 1) {
+      EXPECT_EQ(marched, full) << "1/1 marches every pixel";
+    } else {
+      EXPECT_LT(2 * marched, previous) << "1/" << n << " marches fewer than half of the coarser step's invocations";
+    }
+    previous = marched;
+    EXPECT_EQ(resolved, full) << "1/" << n << ": the resolve covers every pixel once";
     EXPECT_TRUE(allocated(r, "cloud_history"));
     EXPECT_TRUE(allocated(r, "cloud_blue_noise"));
     const Image layer = r.readCloudLayer();
@@ -302,35 +329,40 @@ TEST_F(CloudReprojectionTest, MovedCameraAndFieldRejectAndClampTheHistory) {
 // turning 0.5 deg per frame (every pixel reprojected, clamped and checked; printed). Each is the median of its frames after
 // the warm-up; all are measured twice, interleaved, and the lower median kept (the machine's
 // cores are shared with other work).
-TEST_F(CloudReprojectionTest, OneInSixteenIsAtLeastEightTimesCheaperAt320x180) {
+TEST_F(CloudReprojectionTest, OneInSixteenShadesTwelveTimesFewerAndRunsFourTimesFasterAt320x180) {
   struct Ms {
     double march = 1e30, resolve = 1e30;
+    long long march_invocations = 0;
   };
   auto cloudMs = [](Scene s, int warmup, int frames, double turn_deg) {
     Renderer& r = renderer();
     r.setScene(s);
     for (int f = 0; f < warmup; ++f) r.renderFrame();  // shaders, targets, a full Bayer cycle
     std::vector<double> march, resolve;
+    long long invocations = 0;
     for (int f = 0; f < frames; ++f) {
       if (turn_deg != 0) {
         s.camera.heading_deg += turn_deg;
         r.setScene(s);
       }
       double m = 0, v = 0;
-      for (const PassTime& t : r.renderFrame()) {
+      const std::vector<PassTime> times = r.renderFrame();
+      for (const PassTime& t : times) {
         if (t.name == "cloud_march") m = t.cpu_ms;
         if (t.name == "cloud_reprojection") v = t.cpu_ms;
       }
+      invocations = invocationsOf(times, "cloud_march");
       march.push_back(m);
       resolve.push_back(v);
     }
     std::sort(march.begin(), march.end());
     std::sort(resolve.begin(), resolve.end());
-    return Ms{march[march.size() / 2], resolve[resolve.size() / 2]};
+    return Ms{march[march.size() / 2], resolve[resolve.size() / 2], invocations};
   };
   auto keepLower = [](Ms& kept, const Ms& m) {
     kept.march = std::min(kept.march, m.march);
     kept.resolve = std::min(kept.resolve, m.resolve);
+    kept.march_invocations = m.march_invocations;
   };
   Scene full = smallCloudScene(320, 180);
   full.clouds.quality.steps = 64;
@@ -362,25 +394,21 @@ TEST_F(CloudReprojectionTest, OneInSixteenIsAtLeastEightTimesCheaperAt320x180) {
   // The target is the steady frame. The turning ratio is printed, not gated: measured
   // 7.5-18.3x, as llvmpipe spreads the 80x45 march target over only two 64x64 tiles, so its
   // wall time follows the costlier tile's clouds as the view turns.
-  // The 8x is a benchmark target (sky-bench --clouds reports it, docs/bench): wall
-  // time on shared llvmpipe cores measured 6.6-17.2x here (9.2x on an idle machine), so CI gates
-  // the machine-independent density samples below at 8x, and the wall time only at 4x, which
-  // any reprojection that still marched every pixel (~1x) fails. ctest runs this test alone
-  // (RUN_SERIAL, tests/gl/CMakeLists.txt).
+  // The 8x is a benchmark target (sky-bench --clouds reports it, docs/bench): wall time on
+  // shared llvmpipe cores measured 6.6-17.2x here (9.2x on an idle machine), so CI gates the
+  // wall time at 4x, which any reprojection that still marched every pixel (~1x) fails, and the
+  // work the driver counted: at least the 320 x 180 and 80 x 45 pixels shaded, and at least 12x
+  // fewer invocations (measured 14.0x on llvmpipe: 59040 against 4208, the ideal 16x less the
+  // partial quads and tiles at the 80 x 45 target's edges; a 14% margin).
+  // ctest runs this test alone (RUN_SERIAL, tests/gl/CMakeLists.txt).
   EXPECT_GE(ratio_still, 4.0);
-  // The machine-independent side of the same target: density samples per full-resolution pixel
-  // per frame in the two plans (the resolve pass samples no density).
-  renderer().setScene(full);
-  long long full_samples = 0, reprojected_samples = 0;
-  for (const PlannedPass& p : renderer().plan().passes) full_samples += p.name == "cloud_march" ? p.samples_per_pixel : 0;
-  renderer().setScene(reprojected);
-  for (const PlannedPass& p : renderer().plan().passes)
-    reprojected_samples += p.name.rfind("cloud_", 0) == 0 && p.name != "cloud_noise" && p.name != "cloud_weather"
-                               ? p.samples_per_pixel
-                               : 0;
-  std::printf("density samples per pixel per frame: full %lld, 1/16 %lld (%.1fx fewer)\n", full_samples,
-              reprojected_samples, static_cast<double>(full_samples) / static_cast<double>(reprojected_samples));
-  EXPECT_GE(full_samples, 8 * reprojected_samples);
+  std::printf("cloud_march invocations per frame: full %lld, 1/16 %lld (%.1fx fewer)\n", f.march_invocations,
+              still.march_invocations,
+              static_cast<double>(f.march_invocations) / static_cast<double>(std::max(still.march_invocations, 1LL)));
+  EXPECT_GE(f.march_invocations, 320 * 180);
+  EXPECT_GE(still.march_invocations, 80 * 45);
+  EXPECT_GE(static_cast<double>(f.march_invocations), 12.0 * static_cast<double>(still.march_invocations));
+  EXPECT_GE(static_cast<double>(f_turning.march_invocations), 12.0 * static_cast<double>(turning.march_invocations));
 }
 
 }  // namespace

@@ -62,6 +62,9 @@ Scene clearScene() {
   return s;
 }
 
+// The thin deck's extinction: tau ~ 0.5-1 (T ~ 0.4-0.6, where an error in tau shows most).
+constexpr double kThin = 5e-4, kThick = 0.04;
+
 class CloudShadowTest : public GlTest {
  protected:
   static void SetUpTestSuite() { renderer_ = std::make_unique<Renderer>(glContext()); }
@@ -78,6 +81,13 @@ class CloudShadowTest : public GlTest {
     std::vector<double> tau;     // per pixel
     std::vector<double> direct;  // per pixel and channel
   };
+  // Every test compares with the thin deck's ground; its CPU side (~35 s of double-precision
+  // noise on 2 cores, measured with perf: pcg3d, worley and perlin are 60% of the test's time) is
+  // computed once per process.
+  static const CpuGround& thinDeckGround() {
+    static const CpuGround g = cpuGround(deckScene(kThin));
+    return g;
+  }
   static CpuGround cpuGround(const Scene& s) {
     const ref::Atmosphere atm = ref::atmosphereFromScene(s);
     const double R = atm.bottom_radius_m;
@@ -141,8 +151,6 @@ class CloudShadowTest : public GlTest {
 };
 std::unique_ptr<Renderer> CloudShadowTest::renderer_;
 
-// The thin deck's extinction: tau ~ 0.5-1 (T ~ 0.4-0.6, where an error in tau shows most).
-constexpr double kThin = 5e-4, kThick = 0.04;
 // Bounds on |T_gpu - exp(-tau_cpu)| over the 24 x 14 pixels (mean T 0.616), measured on
 // llvmpipe (EGL and OSMesa alike) and set at about 2.5x the measurement:
 // - 64 light-march steps from the layer base: 1.0e-3 (the steps' midpoint rule on the 600 m
@@ -160,7 +168,7 @@ TEST_F(CloudShadowTest, GroundDirectTermDropsByTheDecksTransmittance) {
   const Image thin = render(deckScene(kThin));
   const Image thick = render(deckScene(kThick));
   for (const Image* img : {&clear, &thin, &thick}) EXPECT_TRUE(finiteNonNegative(*img));
-  const CpuGround cpu = cpuGround(deckScene(kThin));
+  const CpuGround& cpu = thinDeckGround();
   // The thick deck's T = e^-(80 tau_thin) < e^-30 < 1e-13 at the thinnest pixel (measured
   // tau_thin >= 0.458: 36.6), so L_thick = L0 - direct to well below the bounds below.
   EXPECT_GT(*std::min_element(cpu.tau.begin(), cpu.tau.end()) * kThick / kThin, 30);
@@ -193,7 +201,7 @@ TEST_F(CloudShadowTest, PerPixelMarchGroundIsShadowedTheSameWay) {
   const Image thin = render(with(deckScene(kThin)));
   const Image thick = render(with(deckScene(kThick)));
   for (const Image* img : {&clear, &thin, &thick}) EXPECT_TRUE(finiteNonNegative(*img));
-  const ShadowError e = compare(clear, thin, thick, cpuGround(deckScene(kThin)), {1.0});
+  const ShadowError e = compare(clear, thin, thick, thinDeckGround(), {1.0});
   std::printf("ground (per-pixel march, 64-step light march): T_gpu mean %.4f, T_cpu mean %.4f, max |dT| %.2e, "
               "direct vs CPU max rel %.2e\n", e.mean_t_gpu, e.mean_t_cpu, e.max_t_error, e.max_direct_rel);
   EXPECT_LT(e.max_t_error, kLightMarch64Bound);
@@ -212,7 +220,7 @@ TEST_F(CloudShadowTest, TerrainSunTermIsShadowed) {
   const Image thin = render(with(deckScene(kThin)));
   const Image thick = render(with(deckScene(kThick)));
   for (const Image* img : {&clear, &thin, &thick}) EXPECT_TRUE(finiteNonNegative(*img));
-  const ShadowError e = compare(clear, thin, thick, cpuGround(deckScene(kThin)), {1.0});
+  const ShadowError e = compare(clear, thin, thick, thinDeckGround(), {1.0});
   std::printf("terrain (64-step light march): T_gpu mean %.4f, T_cpu mean %.4f, max |dT| %.2e\n", e.mean_t_gpu,
               e.mean_t_cpu, e.max_t_error);
   EXPECT_LT(e.max_t_error, kLightMarch64Bound);
@@ -222,7 +230,7 @@ TEST_F(CloudShadowTest, TerrainSunTermIsShadowed) {
 // shadow within their discretisation, measured here and reported.
 TEST_F(CloudShadowTest, ShadowMapAndDefaultLightMarch) {
   const Image clear = render(clearScene());
-  const CpuGround cpu = cpuGround(deckScene(kThin));
+  const CpuGround& cpu = thinDeckGround();
   {
     Scene thin = deckScene(kThin), thick = deckScene(kThick);
     thin.clouds.quality.shadow_map = thick.clouds.quality.shadow_map = true;

@@ -3,7 +3,10 @@
 file(GLOB SKY_REF_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(sky_ref_tests ${SKY_REF_TESTS})
 target_link_libraries(sky_ref_tests PRIVATE sky_ref sky_warnings GTest::gtest_main)
-gtest_discover_tests(sky_ref_tests PROPERTIES LABELS "reference" DISCOVERY_TIMEOUT 60)
+# The fast tier takes every case but the two that cost 20-35 s each (measured on 2 shared cores).
+set(SKY_REF_NOT_FAST "OrdersVsPathTrace.*:MultipleScatteringBake.*")
+gtest_discover_tests(sky_ref_tests TEST_FILTER "-${SKY_REF_NOT_FAST}" PROPERTIES LABELS "reference;fast" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sky_ref_tests TEST_FILTER "${SKY_REF_NOT_FAST}" PROPERTIES LABELS "reference" DISCOVERY_TIMEOUT 60)
 
 file(GLOB SKY_REF_SLOW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow/*_test.cpp)
 if(SKY_REF_SLOW_TESTS)
@@ -15,14 +18,14 @@ endif()
 # sky-ref CLI: the atmosphere subcommands' help and their error messages (flag + allowed range).
 function(sky_ref_cli_test name regex)
   add_test(NAME ${name} COMMAND $<TARGET_FILE:sky-ref> ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS "reference;cli" PASS_REGULAR_EXPRESSION "${regex}")
+  set_tests_properties(${name} PROPERTIES LABELS "reference;cli;fast" PASS_REGULAR_EXPRESSION "${regex}")
 endfunction()
 function(sky_ref_cli_fails name regex)
   # Must exit non-zero AND print the message: the regex is checked by a wrapper that also
   # asserts the status (WILL_FAIL alone would accept any failure).
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:sky-ref> -DREGEX=${regex}
            "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS "reference;cli")
+  set_tests_properties(${name} PROPERTIES LABELS "reference;cli;fast")
 endfunction()
 sky_ref_cli_test(cli_help_lists_subcommands "radiance.*irradiance.*slab.*lut.*image" --help)
 sky_ref_cli_test(cli_radiance_help "--view-azimuth.*--queries.*--method" radiance --help)

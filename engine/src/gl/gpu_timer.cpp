@@ -1,6 +1,26 @@
 #include "gl/gpu_timer.h"
 
+#include <cstring>
+
 namespace sky::gl {
+namespace {
+
+constexpr GLenum kStatisticTargets[2] = {GL_FRAGMENT_SHADER_INVOCATIONS, GL_COMPUTE_SHADER_INVOCATIONS};
+
+bool hasPipelineStatistics() {
+  GLint major = 0, minor = 0, count = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major > 4 || (major == 4 && minor >= 6)) return true;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (e && std::strcmp(e, "GL_ARB_pipeline_statistics_query") == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 void GpuTimers::beginFrame(size_t passes) {
   if (mode_ == TimingMode::Off) return;
@@ -13,6 +33,15 @@ void GpuTimers::beginFrame(size_t passes) {
     }
     latest_ms_.assign(passes, 0.0);
     passes_ = passes;
+    if (mode_ == TimingMode::Synchronous) {
+      statistics_supported_ = hasPipelineStatistics();
+      statistics_.clear();
+      if (statistics_supported_) {
+        for (size_t i = 0; i < passes; ++i) {
+          statistics_.push_back({genQuery(), genQuery()});
+        }
+      }
+    }
   }
   harvest();
   current_ = (current_ + 1) % kFrames;
@@ -28,11 +57,17 @@ void GpuTimers::begin(size_t pass) {
     start_ = std::chrono::steady_clock::now();
   }
   glBeginQuery(GL_TIME_ELAPSED, frames_[current_].queries[pass].id());
+  if (statisticsOn()) {
+    for (size_t k = 0; k < 2; ++k) glBeginQuery(kStatisticTargets[k], statistics_[pass][k].id());
+  }
 }
 
 double GpuTimers::end(size_t pass) {
   if (mode_ == TimingMode::Off) return 0.0;
   glEndQuery(GL_TIME_ELAPSED);
+  if (statisticsOn()) {
+    for (GLenum target : kStatisticTargets) glEndQuery(target);
+  }
   Frame& f = frames_[current_];
   f.used[pass] = true;
   f.pending = true;
@@ -50,6 +85,13 @@ double GpuTimers::gpuMs(size_t pass) {
     return static_cast<double>(ns) * 1e-6;
   }
   return latest_ms_[pass];
+}
+
+long long GpuTimers::statistic(size_t pass, size_t which) {
+  if (!statisticsOn() || !frames_[current_].used[pass]) return -1;
+  GLuint64 n = 0;  // a query never begun (no such pass this frame) was excluded by `used`
+  glGetQueryObjectui64v(statistics_[pass][which].id(), GL_QUERY_RESULT, &n);
+  return static_cast<long long>(n);
 }
 
 // Reads every pending frame whose queries have all finished, oldest first.

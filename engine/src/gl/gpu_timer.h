@@ -5,6 +5,9 @@
 //  queries: GL_TIME_ELAPSED only, never waited for: each frame reports the newest finished
 //    frame's times (a few frames old), so an interactive host does not stall.
 // llvmpipe's timer queries measure the rasterizer only (docs/llvmpipe.md): both are reported.
+// Synchronous mode also counts each pass's fragment and compute shader invocations
+// (ARB_pipeline_statistics_query, core in 4.6; -1 where the driver lacks it): the work a pass
+// did, measured by the driver rather than derived from the plan.
 #include <array>
 #include <chrono>
 #include <vector>
@@ -26,6 +29,10 @@ class GpuTimers {
   double end(size_t pass);
   // GPU ms of pass `pass`: this frame's (synchronous) or the newest finished frame's (queries).
   double gpuMs(size_t pass);
+  // Fragment and compute shader invocations of pass `pass` in this frame (synchronous mode with
+  // pipeline statistics; -1 otherwise).
+  long long fragmentInvocations(size_t pass) { return statistic(pass, 0); }
+  long long computeInvocations(size_t pass) { return statistic(pass, 1); }
 
  private:
   static constexpr size_t kFrames = 4;  // frames in flight for queries mode
@@ -35,7 +42,11 @@ class GpuTimers {
     bool pending = false;
   };
   void harvest();
+  long long statistic(size_t pass, size_t which);
+  bool statisticsOn() const { return mode_ == TimingMode::Synchronous && statistics_supported_; }
   TimingMode mode_;
+  bool statistics_supported_ = false;
+  std::vector<std::array<Query, 2>> statistics_;  // synchronous mode: per pass, fragment and compute
   std::array<Frame, kFrames> frames_;
   size_t current_ = 0, passes_ = 0;
   std::vector<double> latest_ms_;

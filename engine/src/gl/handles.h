@@ -86,6 +86,13 @@ inline Query createQuery(GLenum target) {
   glCreateQueries(target, 1, &id);
   return Query(id);
 }
+// A query name whose target the first glBeginQuery gives it: Mesa's glCreateQueries rejects the
+// pipeline-statistics targets (GL_INVALID_ENUM), glGenQueries + glBeginQuery takes them.
+inline Query genQuery() {
+  GLuint id = 0;
+  glGenQueries(1, &id);
+  return Query(id);
+}
 
 // Polls glGetError; logs and counts each error with `where` so a failing pass names itself.
 int pollErrors(const char* where);
