@@ -14,5 +14,7 @@ int runSlabCommand(int argc, char** argv);
 int runLutCommand(int argc, char** argv);
 // sky-ref image: reference image of a scene's cloud layer (image_command.cpp).
 int runImageCommand(int argc, char** argv);
+// sky-ref strategies: the participating-media strategies side by side (strategies_command.cpp).
+int runStrategiesCommand(int argc, char** argv);
 
 }  // namespace sky::ref::tools

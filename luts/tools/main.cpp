@@ -29,6 +29,8 @@ const Subcommand kSubcommands[] = {
     {"lut", "bake a runtime LUT (or all) at its texel centres into float EXR", sky::ref::tools::runLutCommand},
     {"image", "reference image of a scene's cloud layer (L_c, T_c and standard errors) as float EXR",
      sky::ref::tools::runImageCommand},
+    {"strategies", "every participating-media strategy on the comparison scenes: error against time (CSV, plots)",
+     sky::ref::tools::runStrategiesCommand},
 };
 
 void printHelp() {
