@@ -50,6 +50,7 @@ KdTreeMajorant::KdTreeMajorant(std::shared_ptr<const Medium> medium, const KdTre
     // Best split of every leaf of this level (in parallel: the bound queries dominate).
     std::vector<Split> best(level.size());
     std::vector<double> key(level.size(), 0.0);
+    std::vector<char> forced(level.size(), 0);
     parallelFor(level.size(), opt.threads, [&](size_t i) {
       const Pending& p = level[i];
       const Node& n = nodes_[static_cast<size_t>(p.node)];
@@ -98,6 +99,7 @@ KdTreeMajorant::KdTreeMajorant(std::shared_ptr<const Medium> medium, const KdTre
       if (longest >= 0 && looseness > 0) {
         evaluate(longest, component(p.box.lo, longest) + 0.5 * longest_ext, s);
         key[i] = looseness;
+        forced[i] = 1;
       } else {
         s.axis = -1;
       }
@@ -105,7 +107,11 @@ KdTreeMajorant::KdTreeMajorant(std::shared_ptr<const Medium> medium, const KdTre
     std::vector<size_t> order;
     for (size_t i = 0; i < level.size(); ++i)
       if (best[i].axis >= 0) order.push_back(i);
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] > key[b]; });
+    // Splits that pay at once come first (largest gain first), then the forced ones (loosest
+    // first): the node budget goes where it buys the most.
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      return forced[a] != forced[b] ? forced[a] < forced[b] : key[a] > key[b];
+    });
     std::vector<Pending> next;
     for (size_t i : order) {
       if (nodes_.size() + 2 > static_cast<size_t>(opt.max_nodes)) break;

@@ -132,11 +132,10 @@ class PointSetMedium final : public Medium, public std::enable_shared_from_this<
   }
   Box structureBox() const override { return box_; }
   double globalSigmaTMax() const override { return global_; }
-  void quadraturePieces(const Ray& ray, double ta, double tb,
+  void supportIntervals(const Ray& ray, double ta, double tb,
                         std::vector<std::pair<double, double>>& out) const override {
     out.clear();
-    if (!box_.clip(ray, ta, tb)) return;
-    Medium::quadraturePieces(ray, ta, tb, out);
+    if (box_.clip(ray, ta, tb)) out.emplace_back(ta, tb);
   }
   double featureLength() const override { return 0.5 * min_h_; }
   std::shared_ptr<const MajorantSource> nativeMajorant() const override;
@@ -212,7 +211,6 @@ double pointSetDensityBruteForce(const std::vector<Particle>& particles, const V
 std::vector<Particle> fitPointSet(const std::function<double(const Vec3&)>& f, const Box& box, const PointSetFit& fit) {
   if (!(fit.spacing_m > 0) || !(fit.kappa >= 1 && fit.kappa <= 4))
     throw std::invalid_argument("fitPointSet: spacing must be > 0 and kappa in [1, 4]");
-  if (fit.iterations < 0 || fit.iterations > 20) throw std::invalid_argument("fitPointSet: iterations must be in [0, 20]");
   const double s = fit.spacing_m;
   const int nx = std::max(1, static_cast<int>(std::ceil((box.hi.x - box.lo.x) / s)));
   const int ny = std::max(1, static_cast<int>(std::ceil((box.hi.y - box.lo.y) / s)));
@@ -220,7 +218,6 @@ std::vector<Particle> fitPointSet(const std::function<double(const Vec3&)>& f, c
   const size_t count = static_cast<size_t>(nx) * ny * nz;
   if (count > 50000000) throw std::invalid_argument("fitPointSet: more than 5e7 lattice points");
   std::vector<Particle> lattice(count);
-  std::vector<double> target(count);
   parallelFor(count, fit.threads, [&](size_t idx) {
     const double i = static_cast<double>(idx % static_cast<size_t>(nx));
     const double j = static_cast<double>((idx / static_cast<size_t>(nx)) % static_cast<size_t>(ny));
@@ -228,26 +225,12 @@ std::vector<Particle> fitPointSet(const std::function<double(const Vec3&)>& f, c
     Particle& p = lattice[idx];
     p.c = {box.lo.x + (i + 0.5) * s, box.lo.y + (j + 0.5) * s, box.lo.z + (k + 0.5) * s};
     p.h = fit.kappa * s;
-    target[idx] = f(p.c);
-    p.m = target[idx] * s * s * s;
+    p.m = f(p.c) * s * s * s;
   });
   std::vector<Particle> kept;
-  std::vector<double> kept_target;
   for (size_t i = 0; i < count; ++i)
-    if (lattice[i].m > 0) {
-      kept.push_back(lattice[i]);
-      kept_target.push_back(target[i]);
-    }
+    if (lattice[i].m > 0) kept.push_back(lattice[i]);
   if (kept.empty()) throw std::invalid_argument("fitPointSet: the density is 0 at every lattice point");
-  for (int it = 0; it < fit.iterations; ++it) {
-    PointSetSpec spec;
-    spec.particles = kept;
-    const auto m = makePointSetMedium(spec);
-    std::vector<double> rho(kept.size());
-    parallelFor(kept.size(), fit.threads, [&](size_t i) { rho[i] = m->sigmaT(kept[i].c); });
-    for (size_t i = 0; i < kept.size(); ++i)
-      if (rho[i] > 0) kept[i].m *= kept_target[i] / rho[i];
-  }
   return kept;
 }
 

@@ -11,9 +11,11 @@
 // kd-tree) sum m_i W(dist(c_i, box) / h_i) / h_i^3 over the particles reaching the box.
 //
 // fitPointSet builds one from any density on a box: particles on a lattice of spacing s, support
-// h = kappa s, masses m_i = f(c_i) s^3 (the SPH estimate of a smooth f), then `iterations`
-// corrections m_i *= f(c_i) / rho(c_i) (where rho(c_i) > 0) so the sum reproduces f at the
-// lattice points; particles whose mass is 0 are dropped (empty space costs nothing).
+// h = kappa s, masses m_i = f(c_i) s^3 (the SPH interpolant of f); particles whose mass is 0 are
+// dropped (empty space costs nothing). Its errors: the kernel smooths f over h (second order in
+// h), and the lattice sum of W reproduces a constant only to 0.95% RMS at kappa = 2 (7.9% at
+// 1.5, 0.09% at 3; measured). Correcting the masses at the lattice points makes it worse (they
+// are where the lattice sum peaks: a constant comes out 3.4% low), so there is no correction.
 #include <functional>
 #include <memory>
 
@@ -42,8 +44,7 @@ std::shared_ptr<const Medium> makePointSetMedium(const PointSetSpec& spec);
 
 struct PointSetFit {
   double spacing_m = 50;
-  double kappa = 1.5;  // support radius / spacing
-  int iterations = 2;
+  double kappa = 2;  // support radius / spacing
   int threads = 0;
 };
 // f: density (dimensionless) at a point of `box`.

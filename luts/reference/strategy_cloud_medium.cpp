@@ -85,16 +85,15 @@ class CloudMedium final : public Medium, public std::enable_shared_from_this<Clo
   }
   Box structureBox() const override { return box_; }
   double globalSigmaTMax() const override { return global_; }
-  void quadraturePieces(const Ray& ray, double ta, double tb,
+  void supportIntervals(const Ray& ray, double ta, double tb,
                         std::vector<std::pair<double, double>>& out) const override {
-    // Pieces of the native majorant that can hold cloud, cut to the feature length.
+    // The native majorant's pieces that can hold cloud, adjacent ones merged.
     out.clear();
     thread_local std::vector<Segment> segs;
     nativeSegments(ray, ta, tb, segs);
     for (const Segment& s : segs) {
-      const double n = std::max(1.0, std::ceil((s.t1 - s.t0) / featureLength()));
-      for (double i = 0; i < n; ++i)
-        out.emplace_back(s.t0 + (s.t1 - s.t0) * i / n, i + 1 == n ? s.t1 : s.t0 + (s.t1 - s.t0) * (i + 1) / n);
+      if (!out.empty() && out.back().second == s.t0) out.back().second = s.t1;
+      else out.emplace_back(s.t0, s.t1);
     }
   }
   void nativeSegments(const Ray& ray, double ta, double tb, std::vector<Segment>& out) const {

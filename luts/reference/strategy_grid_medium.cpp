@@ -17,8 +17,9 @@ void trilinearTexelRange(double lo, double hi, double box_lo, double box_hi, int
   auto coord = [&](double x) {
     return std::clamp((x - box_lo) / (box_hi - box_lo) * n - 0.5, 0.0, static_cast<double>(n - 1));
   };
-  i0 = std::max(0, static_cast<int>(std::floor(coord(lo))) - 1);  // one texel of slack for rounding
-  i1 = std::min(n - 1, static_cast<int>(std::floor(coord(hi))) + 2);
+  // 1e-9 texel of slack: a coordinate on a texel centre may round to either side.
+  i0 = std::max(0, static_cast<int>(std::floor(coord(lo) - 1e-9)));
+  i1 = std::min(n - 1, static_cast<int>(std::floor(coord(hi) + 1e-9)) + 1);
 }
 
 namespace {
@@ -97,11 +98,10 @@ class GridMedium final : public Medium, public std::enable_shared_from_this<Grid
   }
   Box structureBox() const override { return box_; }
   double globalSigmaTMax() const override { return s_.sigma_scale * max_ * (1 + 1e-12); }
-  void quadraturePieces(const Ray& ray, double ta, double tb,
+  void supportIntervals(const Ray& ray, double ta, double tb,
                         std::vector<std::pair<double, double>>& out) const override {
     out.clear();
-    if (!box_.clip(ray, ta, tb)) return;
-    Medium::quadraturePieces(ray, ta, tb, out);
+    if (box_.clip(ray, ta, tb)) out.emplace_back(ta, tb);
   }
   double featureLength() const override { return feature_; }
   std::shared_ptr<const MajorantSource> nativeMajorant() const override {

@@ -101,7 +101,12 @@ void MinMaxGridMajorant::segments(const Ray& ray, double ta, double tb, int, std
       }
       t = t_exit;
       cell[a] += step[a];
-      if (cell[a] < 0 || cell[a] >= n_[a]) break;
+      if (cell[a] < 0 || cell[a] >= n_[a]) {
+        // Left the grid a rounding error before t1 (the box exit): the last cell closes the ray.
+        if (!out.empty() && out.back().t1 < t1 && t1 - out.back().t1 <= 1e-9 * (std::abs(t1) + cell_[a]))
+          out.back().t1 = t1;
+        break;
+      }
       t_next[a] += t_delta[a];
     }
   });

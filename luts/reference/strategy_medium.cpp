@@ -35,14 +35,22 @@ void TrackStats::merge(const TrackStats& o) {
 
 Vec3 Medium::surfaceNormal(const Vec3&) const { return {0, 0, 1}; }
 
-void Medium::quadraturePieces(const Ray&, double ta, double tb, std::vector<std::pair<double, double>>& out) const {
+void Medium::supportIntervals(const Ray&, double ta, double tb, std::vector<std::pair<double, double>>& out) const {
   out.clear();
-  if (!(tb > ta)) return;
+  if (tb > ta) out.emplace_back(ta, tb);
+}
+
+void Medium::quadraturePieces(const Ray& ray, double ta, double tb, std::vector<std::pair<double, double>>& out) const {
+  std::vector<std::pair<double, double>> support;
+  supportIntervals(ray, ta, tb, support);
+  out.clear();
   const double len = featureLength();
-  const double n = std::max(1.0, std::ceil((tb - ta) / len));
-  for (double i = 0; i < n; ++i) {
-    const double a = ta + (tb - ta) * i / n, b = (i + 1 == n) ? tb : ta + (tb - ta) * (i + 1) / n;
-    if (b > a) out.emplace_back(a, b);
+  for (const auto& [sa, sb] : support) {
+    const double n = std::max(1.0, std::ceil((sb - sa) / len));
+    for (double i = 0; i < n; ++i) {
+      const double a = sa + (sb - sa) * i / n, b = (i + 1 == n) ? sb : sa + (sb - sa) * (i + 1) / n;
+      if (b > a) out.emplace_back(a, b);
+    }
   }
 }
 

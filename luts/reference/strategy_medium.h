@@ -85,8 +85,12 @@ class Medium {
   virtual Box structureBox() const = 0;
   virtual double globalSigmaTMax() const = 0;
 
-  // Cuts of [ta, tb] for the deterministic quadratures: sorted pieces (a, b) outside of which
-  // sigma_t is certainly 0, each short enough to hold no unresolved feature of sigma_t.
+  // The parts of [ta, tb] where sigma_t may be > 0 (sorted; outside them it is certainly 0): the
+  // empty-space skipping every marcher and quadrature uses.
+  virtual void supportIntervals(const Ray& ray, double ta, double tb,
+                                std::vector<std::pair<double, double>>& out) const;
+  // Cuts of the support intervals for the deterministic quadratures: sorted pieces, each short
+  // enough to hold no unresolved feature of sigma_t (default: featureLength()).
   virtual void quadraturePieces(const Ray& ray, double ta, double tb,
                                 std::vector<std::pair<double, double>>& out) const;
   // Length over which sigma_t changes appreciably (quadrature pieces, default march steps), m.

@@ -61,6 +61,13 @@ Sun cloudSun(const CloudSceneSpec& spec) {
   return s;
 }
 
+// The kd-tree's traversal cost c_t (a leaf visit in units of a tentative collision) per scene:
+// the measured cost of a kd-tree segment over that of a density evaluation plus ~30 ns of
+// sampling (this machine, 2026-12-18: segments 64-186 ns; evaluations: slab 4 ns, atmosphere
+// 34 ns, cloud 533 ns, grid 87 ns, points 2045 ns).
+constexpr double kTraversalSlab = 2, kTraversalEarth = 2.5, kTraversalCloud = 0.3, kTraversalGrid = 0.8,
+                 kTraversalPoints = 0.1;
+
 void commonCloudKnobs(StrategyScene& s) {
   s.march_step_m = 50;
   s.march_tolerance = 1e-2;
@@ -98,6 +105,7 @@ StrategyScene makeSlabScene() {
   s.base_samples = 4000;
   s.base_photons = 20000;
   s.grid_cells = 16;
+  s.kdtree.traversal_cost = kTraversalSlab;
   s.storage = "analytic (homogeneous)";
   return s;
 }
@@ -131,6 +139,7 @@ StrategyScene makeEarthScene(bool orbit) {
   s.base_photons = 20000;
   s.grid_cells = 64;
   s.kdtree.max_nodes = 1 << 18;
+  s.kdtree.traversal_cost = kTraversalEarth;
   s.storage = "analytic (exponential and tent profiles)";
   return s;
 }
@@ -173,6 +182,7 @@ StrategyScene makeCloudScene(const CloudSceneSpec& spec) {
   s.emitter = focusedEmitter({0, 0, -spec.params.planet_radius_m}, spec.params.planet_radius_m + spec.params.top_m,
                              s.problem.sun, entry, 2000);
   commonCloudKnobs(s);
+  s.kdtree.traversal_cost = kTraversalCloud;
   s.storage = "procedural: noise volumes + weather map (cloud_field.h)";
   return s;
 }
@@ -247,6 +257,7 @@ StrategyScene makeCloudGridScene(const CloudSceneSpec& spec) {
                 spec.grid_texel_m);
   s.description = d;
   s.storage = "3D grid, trilinear";
+  s.kdtree.traversal_cost = kTraversalGrid;
   s.elements = g->values.size();
   return s;
 }
@@ -264,10 +275,11 @@ StrategyScene makeCloudPointsScene(const CloudSceneSpec& spec) {
   StrategyScene s = columnScene(spec, makePointSetMedium(ps));
   s.name = "points";
   char d[160];
-  std::snprintf(d, sizeof d, "the cloud's 2 km column as %zu Wendland particles (%g m lattice, support 1.5x)",
+  std::snprintf(d, sizeof d, "the cloud's 2 km column as %zu Wendland particles (%g m lattice, support 2x)",
                 ps.particles.size(), spec.point_spacing_m);
   s.description = d;
   s.storage = "point set + BVH";
+  s.kdtree.traversal_cost = kTraversalPoints;
   s.elements = ps.particles.size();
   return s;
 }

@@ -67,6 +67,11 @@ class SlabMedium final : public Medium, public std::enable_shared_from_this<Slab
     hi = overlaps ? 1.0 : 0.0;
     lo = within ? 1.0 : 0.0;
   }
+  void supportIntervals(const Ray& r, double ta, double tb,
+                        std::vector<std::pair<double, double>>& out) const override {
+    out.clear();
+    if (clip(r, ta, tb)) out.emplace_back(ta, tb);
+  }
   Box structureBox() const override { return {{-s_.window, -s_.window, -s_.tau}, {s_.window, s_.window, 0}}; }
   double globalSigmaTMax() const override { return 1; }
   double featureLength() const override { return std::min(1.0, s_.tau); }

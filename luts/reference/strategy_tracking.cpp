@@ -266,7 +266,7 @@ double marchOpticalDepth(const Medium& m, const Ray& ray, double ta, double tb, 
                          const MarchOptions& opt, TrackStats& st, double& t_hit) {
   t_hit = kInf;
   thread_local std::vector<std::pair<double, double>> pieces;
-  m.quadraturePieces(ray, ta, tb, pieces);
+  m.supportIntervals(ray, ta, tb, pieces);
   double tau = 0;
   for (const auto& [a, b] : pieces) {
     double t = a, h = std::min(opt.step_m, opt.max_step_m);

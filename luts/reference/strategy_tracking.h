@@ -65,8 +65,8 @@ struct MarchOptions {
   double min_step_m = 1e-3, max_step_m = 1e30;
 };
 
-// tau by marching over [ta, tb] (Medium::quadraturePieces); stops at `target` (t_hit set, the
-// return value is target) or returns the total (t_hit = +inf).
+// tau by marching over the medium's support in [ta, tb] (Medium::supportIntervals); stops at
+// `target` (t_hit set, the return value is target) or returns the total (t_hit = +inf).
 double marchOpticalDepth(const Medium& m, const Ray& ray, double ta, double tb, double target,
                          const MarchOptions& opt, TrackStats& st, double& t_hit);
 
