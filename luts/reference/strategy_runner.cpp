@@ -13,51 +13,6 @@ namespace sky::ref::strategy {
 
 namespace {
 
-// The majorant structures of a scene, built on first use, with their build times.
-struct Structures {
-  const StrategyScene& scene;
-  int threads;
-  std::shared_ptr<const MajorantSource> global, grid, kdtree, native;
-  double grid_s = 0, kdtree_s = 0;
-  std::string kdtree_note;
-  explicit Structures(const StrategyScene& s, int t) : scene(s), threads(t) {}
-  std::shared_ptr<const MajorantSource> get(const std::string& name) {
-    const auto& m = scene.problem.medium;
-    if (name == "global") {
-      if (!global) global = std::make_shared<GlobalMajorant>(m);
-      return global;
-    }
-    if (name == "grid") {
-      if (!grid) {
-        const double c0 = processCpuSeconds();
-        grid = std::make_shared<MinMaxGridMajorant>(m, scene.grid_cells, threads);
-        grid_s = processCpuSeconds() - c0;
-      }
-      return grid;
-    }
-    if (name == "kdtree") {
-      if (!kdtree) {
-        const double c0 = processCpuSeconds();
-        KdTreeOptions ko = scene.kdtree;
-        ko.threads = threads;
-        auto kd = std::make_shared<KdTreeMajorant>(m, ko);
-        kdtree_s = processCpuSeconds() - c0;
-        std::ostringstream n;
-        n << kd->nodeCount() << " nodes, depth " << kd->depth();
-        kdtree_note = n.str();
-        kdtree = kd;
-      }
-      return kdtree;
-    }
-    if (name == "native") {
-      if (!native) native = m->nativeMajorant();
-      return native;
-    }
-    throw std::invalid_argument("unknown majorant structure '" + name + "'");
-  }
-  double setup(const std::string& name) const { return name == "grid" ? grid_s : (name == "kdtree" ? kdtree_s : 0.0); }
-};
-
 bool selected(const SweepOptions& o, const std::string& name) {
   return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
 }
@@ -78,6 +33,96 @@ void progressLine(const StrategyRow& r) {
 }
 
 }  // namespace
+
+struct StrategyFactory::Impl {
+  const StrategyScene& scene;
+  int threads;
+  std::map<std::string, std::shared_ptr<const MajorantSource>> built;
+  std::map<std::string, double> seconds;
+  std::string kdtree_note;
+};
+
+StrategyFactory::StrategyFactory(const StrategyScene& scene, int threads) : impl_(new Impl{scene, threads, {}, {}, {}}) {}
+StrategyFactory::~StrategyFactory() = default;
+
+std::shared_ptr<const MajorantSource> StrategyFactory::majorant(const std::string& name) {
+  auto it = impl_->built.find(name);
+  if (it != impl_->built.end()) return it->second;
+  const auto& m = impl_->scene.problem.medium;
+  const double c0 = processCpuSeconds();
+  std::shared_ptr<const MajorantSource> src;
+  if (name == "global") {
+    src = std::make_shared<GlobalMajorant>(m);
+  } else if (name == "grid") {
+    src = std::make_shared<MinMaxGridMajorant>(m, impl_->scene.grid_cells, impl_->threads);
+  } else if (name == "kdtree") {
+    KdTreeOptions ko = impl_->scene.kdtree;
+    ko.threads = impl_->threads;
+    auto kd = std::make_shared<KdTreeMajorant>(m, ko);
+    std::ostringstream n;
+    n << kd->nodeCount() << " nodes, depth " << kd->depth();
+    impl_->kdtree_note = n.str();
+    src = kd;
+  } else if (name == "native") {
+    src = m->nativeMajorant();
+  } else {
+    throw std::invalid_argument("unknown majorant structure '" + name + "'");
+  }
+  impl_->seconds[name] = processCpuSeconds() - c0;
+  impl_->built[name] = src;
+  return src;
+}
+
+double StrategyFactory::setupSeconds(const std::string& name) const {
+  const auto it = impl_->seconds.find(name);
+  return it == impl_->seconds.end() ? 0.0 : it->second;
+}
+
+std::string StrategyFactory::kdtreeNote() const { return impl_->kdtree_note; }
+
+MarchOptions StrategyFactory::march(bool adaptive, int k) const {
+  MarchOptions m;
+  m.adaptive = adaptive;
+  m.step_m = impl_->scene.march_step_m * std::pow(2.0, -0.5 * k);
+  m.tolerance = impl_->scene.march_tolerance / pow4(k);
+  m.min_step_m = 1e-4 * impl_->scene.march_step_m;
+  return m;
+}
+
+std::vector<std::string> pathTracedStrategyNames() {
+  return {"uniform",    "analytic",     "march-fixed",  "march-adaptive",        "delta-global",
+          "delta-grid", "delta-kdtree", "delta-native", "delta-kdtree-residual", "delta-kdtree-tracklength"};
+}
+
+StrategyFactory::PathStrategy StrategyFactory::path(const std::string& name, int level) {
+  const QuadratureOptions q;
+  PathStrategy p;
+  if (name == "uniform" || name == "analytic") {
+    p.flight = name == "uniform" ? makeUniformFlight(q) : makeAnalyticFlight(q);
+    p.shadow = makeExactTransmittance(q);
+  } else if (name == "march-fixed" || name == "march-adaptive") {
+    const MarchOptions m = march(name == "march-adaptive", level);
+    p.flight = makeMarchFlight(m);
+    p.shadow = makeMarchTransmittance(m);
+    p.unbiased = false;
+    p.knob = m.adaptive ? "tolerance " + fmt(m.tolerance) : "step " + fmt(m.step_m) + " m";
+  } else if (name.rfind("delta-", 0) == 0) {
+    std::string src = name.substr(6), nee = "ratio";
+    for (const char* suffix : {"-residual", "-tracklength"})
+      if (src.size() > std::string(suffix).size() && src.compare(src.size() - std::string(suffix).size(), std::string::npos, suffix) == 0) {
+        nee = std::string(suffix).substr(1);
+        src = src.substr(0, src.size() - nee.size() - 1);
+      }
+    auto m = majorant(src);
+    p.majorant = src;
+    p.flight = makeDeltaFlight(m);
+    p.shadow = nee == "tracklength" ? makeTrackLengthTransmittance(m) : makeRatioTransmittance(m, nee == "residual");
+    if (src == "kdtree") p.knob = kdtreeNote();
+  } else {
+    throw std::invalid_argument("unknown path-traced strategy '" + name + "'");
+  }
+  return p;
+}
 
 double StrategyRow::rmse() const {
   if (unbiased) return std::abs(std_error);  // the tests check the mean within 3 sigma of the truth
@@ -109,7 +154,7 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
   if (o.levels < 1 || o.levels > 8) throw std::invalid_argument("strategies: levels must be in [1, 8]");
   if (!(o.max_seconds > 0)) throw std::invalid_argument("strategies: max_seconds must be > 0");
   if (!(scene.truth != 0)) throw std::invalid_argument("strategies: scene " + scene.name + " has no truth");
-  Structures st(scene, o.threads);
+  StrategyFactory st(scene, o.threads);
   const RenderProblem& pb = scene.problem;
   auto base = [&](const std::string& quantity, const std::string& name, bool unbiased, int level) {
     StrategyRow r;
@@ -146,65 +191,30 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
   RunOptions ro;
   ro.threads = o.threads;
   ro.max_seconds = o.max_seconds;
-  const QuadratureOptions q;
-  auto march = [&](bool adaptive, int k) {
-    MarchOptions m;
-    m.adaptive = adaptive;
-    m.step_m = scene.march_step_m * std::pow(2.0, -0.5 * k);
-    m.tolerance = scene.march_tolerance / pow4(k);
-    m.min_step_m = 1e-4 * scene.march_step_m;
-    return m;
-  };
-  auto pathTraced = [&](const std::string& name, bool unbiased,
-                        const std::function<std::pair<std::unique_ptr<FreeFlightSampler>, std::unique_ptr<TransmittanceEstimator>>(int, StrategyRow&)>&
-                            make) {
-    if (!selected(o, name)) return;
+  for (const std::string& name : pathTracedStrategyNames()) {
+    if (!selected(o, name)) continue;
+    const bool unbiased = st.path(name, 0).unbiased;
     sweep(
         [&](int k, StrategyRow& r) {
-          auto [flight, shadow] = make(k, r);
+          const StrategyFactory::PathStrategy p = st.path(name, k);
+          r.knob = p.knob;
+          r.setup_seconds = p.majorant.empty() ? 0.0 : st.setupSeconds(p.majorant);
           RunOptions run = ro;
           run.samples = times4k(scene.base_samples, k);
           run.seed = o.seed + static_cast<std::uint64_t>(k) * 1000003;
-          fill(r, pathTrace(pb, *flight, *shadow, run));
+          fill(r, pathTrace(pb, *p.flight, *p.shadow, run));
           r.budget_unit = "paths";
-          r.memory_bytes = flight->memoryBytes();
+          r.memory_bytes = p.flight->memoryBytes();
         },
         "radiance", name, unbiased);
-  };
-  pathTraced("uniform", true, [&](int, StrategyRow&) { return std::make_pair(makeUniformFlight(q), makeExactTransmittance(q)); });
-  pathTraced("analytic", true, [&](int, StrategyRow&) { return std::make_pair(makeAnalyticFlight(q), makeExactTransmittance(q)); });
-  for (bool adaptive : {false, true})
-    pathTraced(adaptive ? "march-adaptive" : "march-fixed", false, [&, adaptive](int k, StrategyRow& r) {
-      const MarchOptions m = march(adaptive, k);
-      r.knob = adaptive ? "tolerance " + fmt(m.tolerance) : "step " + fmt(m.step_m) + " m";
-      return std::make_pair(makeMarchFlight(m), makeMarchTransmittance(m));
-    });
-  for (const char* s : {"global", "grid", "kdtree", "native"}) {
-    const std::string src = s;
-    pathTraced("delta-" + src, true, [&, src](int, StrategyRow& r) {
-      auto m = st.get(src);
-      r.setup_seconds = st.setup(src);
-      if (src == "kdtree") r.knob = st.kdtree_note;
-      return std::make_pair(makeDeltaFlight(m), makeRatioTransmittance(m, false));
-    });
   }
-  pathTraced("delta-kdtree-residual", true, [&](int, StrategyRow& r) {
-    auto m = st.get("kdtree");
-    r.setup_seconds = st.setup("kdtree");
-    return std::make_pair(makeDeltaFlight(m), makeRatioTransmittance(m, true));
-  });
-  pathTraced("delta-kdtree-tracklength", true, [&](int, StrategyRow& r) {
-    auto m = st.get("kdtree");
-    r.setup_seconds = st.setup("kdtree");
-    return std::make_pair(makeDeltaFlight(m), makeTrackLengthTransmittance(m));
-  });
   // Photon maps: photons tracked by delta tracking on the kd-tree.
   auto photonMap = [&](const std::string& name, double radius, bool progressive) {
     if (!selected(o, name)) return;
     sweep(
         [&](int k, StrategyRow& r) {
-          auto flight = makeDeltaFlight(st.get("kdtree"));
-          r.setup_seconds = st.setup("kdtree");
+          auto flight = makeDeltaFlight(st.majorant("kdtree"));
+          r.setup_seconds = st.setupSeconds("kdtree");
           PhotonMapOptions pm;
           pm.radius_m = radius;
           pm.progressive = progressive;
@@ -271,7 +281,7 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
     if (!selected(o, "T-" + name) && !selected(o, name)) continue;
     for (int k = 0; k < o.levels; ++k) {
       StrategyRow r = tbase(name, false, k);
-      const MarchOptions m = march(adaptive, k);
+      const MarchOptions m = st.march(adaptive, k);
       r.knob = adaptive ? "tolerance " + fmt(m.tolerance) : "step " + fmt(m.step_m) + " m";
       TrackStats s;
       Rng rng(o.seed, 0);
@@ -292,8 +302,8 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
       if (!selected(o, "T-" + name) && !selected(o, name)) continue;
       for (int k = 0; k < o.levels; ++k) {
         StrategyRow r = tbase(name, true, k);
-        auto m = st.get(src);
-        r.setup_seconds = st.setup(src);
+        auto m = st.majorant(src);
+        r.setup_seconds = st.setupSeconds(src);
         const auto est = std::string(kind) == "track-length-" ? makeTrackLengthTransmittance(m)
                                                               : makeRatioTransmittance(m, std::string(kind) == "residual-ratio-");
         RunOptions run = ro;

@@ -50,6 +50,32 @@ struct StrategyRow {
   double efficiency() const;
 };
 
+// Builds the strategies of a scene by name: the majorant structures once (with their build
+// times), the samplers and estimators per budget level.
+class StrategyFactory {
+ public:
+  StrategyFactory(const StrategyScene& scene, int threads);
+  ~StrategyFactory();
+  // "global", "grid", "kdtree" or "native"; built on first use.
+  std::shared_ptr<const MajorantSource> majorant(const std::string& name);
+  double setupSeconds(const std::string& majorant_name) const;
+  std::string kdtreeNote() const;
+  struct PathStrategy {
+    std::unique_ptr<FreeFlightSampler> flight;
+    std::unique_ptr<TransmittanceEstimator> shadow;
+    bool unbiased = true;
+    std::string knob, majorant;  // the knob at this level; the majorant structure used ("" if none)
+  };
+  // A path-traced radiance strategy (uniform ... delta-kdtree-tracklength) at budget level k.
+  PathStrategy path(const std::string& name, int level);
+  MarchOptions march(bool adaptive, int level) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+std::vector<std::string> pathTracedStrategyNames();
+
 struct SweepOptions {
   int levels = 4;
   double max_seconds = 60;

@@ -284,14 +284,39 @@ StrategyScene makeCloudPointsScene(const CloudSceneSpec& spec) {
   return s;
 }
 
-void computeCloudTruth(StrategyScene& scene, const CloudSceneSpec& spec, long paths, int threads, bool progress) {
-  const auto field = sharedCloudField(spec);
-  Atmosphere empty;  // no components: T_atm = 1 (0 behind the planet), E_sun = 1
+namespace {
+// The cloud image renderer's atmosphere for a cloud alone: no components, so T_atm = 1 (0 behind
+// the planet), and E_sun the scene's.
+Atmosphere emptyAtmosphere(const StrategyScene& scene, const CloudSceneSpec& spec) {
+  Atmosphere empty;
   empty.wavelengths_nm = {550};
   empty.solar_irradiance = {scene.problem.sun.irradiance};
   empty.ground_albedo = {0};
   empty.bottom_radius_m = spec.params.planet_radius_m;
   empty.top_radius_m = spec.params.planet_radius_m + 60e3;
+  return empty;
+}
+}  // namespace
+
+void computeCloudSingleScatteringTruth(StrategyScene& scene, const CloudSceneSpec& spec) {
+  const auto field = sharedCloudField(spec);
+  const Atmosphere empty = emptyAtmosphere(scene, spec);
+  CloudImageOptions o;
+  o.mode = CloudImageMode::Single;
+  sky::ref::TrackingStats st;
+  std::int64_t events = 0;
+  const CloudPixel px = renderCloudRay(empty, *field, scene.problem.camera.o, scene.problem.camera.d,
+                                       scene.problem.sun.to_sun, o, {}, 0, st, events);
+  if (st.violations > 0) throw std::runtime_error("cloud single-scattering truth: majorant violations");
+  scene.problem.max_orders = 1;
+  scene.truth = px.radiance[0];
+  scene.truth_se = px.radiance_se[0];
+  scene.truth_source = "the cloud image's single-scattering quadrature (10 m / 20 m steps, step-halving error)";
+}
+
+void computeCloudTruth(StrategyScene& scene, const CloudSceneSpec& spec, long paths, int threads, bool progress) {
+  const auto field = sharedCloudField(spec);
+  const Atmosphere empty = emptyAtmosphere(scene, spec);
   CloudImageOptions o;
   o.mode = CloudImageMode::Full;
   o.spp = 1000;

@@ -76,6 +76,9 @@ std::shared_ptr<const CloudField> sharedCloudField(const CloudSceneSpec& spec);
 
 // Truth by the reference's cloud path tracer (renderCloudRay, full mode) with `paths` paths.
 void computeCloudTruth(StrategyScene& scene, const CloudSceneSpec& spec, long paths, int threads, bool progress);
+// Order 1 only (sets max_orders = 1): the cloud image's deterministic single-scattering
+// quadrature (renderCloudRay, single mode; truth_se = its step-halving error estimate).
+void computeCloudSingleScatteringTruth(StrategyScene& scene, const CloudSceneSpec& spec);
 // Truth by delta tracking on the native majorant with `paths` paths (seed 2^32 + 7, apart from
 // every seed of the sweep).
 void computeSelfTruth(StrategyScene& scene, long paths, int threads, bool progress);

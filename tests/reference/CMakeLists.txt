@@ -12,6 +12,17 @@ if(SKY_REF_SLOW_TESTS)
   gtest_discover_tests(sky_ref_slow_tests PROPERTIES LABELS "slow" DISCOVERY_TIMEOUT 60)
 endif()
 
+# The strategy comparison tests take the cloud layer of a demo scene, read by the engine's scene
+# library (built with the GL targets).
+if(TARGET sky_scene)
+  foreach(t sky_ref_tests sky_ref_slow_tests)
+    if(TARGET ${t})
+      target_link_libraries(${t} PRIVATE sky_scene)
+      target_compile_definitions(${t} PRIVATE SKY_DEMO_CLOUD_SCENE="${PROJECT_SOURCE_DIR}/demo/scenes/clouds.json")
+    endif()
+  endforeach()
+endif()
+
 # sky-ref CLI: the atmosphere subcommands' help and their error messages (flag + allowed range).
 function(sky_ref_cli_test name regex)
   add_test(NAME ${name} COMMAND $<TARGET_FILE:sky-ref> ${ARGN})
@@ -49,3 +60,9 @@ sky_ref_cli_test(cli_radiance_queries_file
   radiance --queries ${CMAKE_CURRENT_SOURCE_DIR}/data/two_queries.csv --orders 1 --quiet)
 sky_ref_cli_fails(cli_queries_with_angles "--sun-zenith cannot be combined with --queries" radiance
   --queries ${CMAKE_CURRENT_SOURCE_DIR}/data/two_queries.csv --sun-zenith 10)
+sky_ref_cli_test(cli_strategies_help "--scenes.*--strategies.*--max-seconds.*--plot-dir" strategies --help)
+sky_ref_cli_test(cli_strategies_slab_smoke "scene,quantity,strategy,unbiased.*\nslab,radiance,analytic,1,0,4000,.*\nslab,transmittance,ratio-global,1,0,4000,"
+  strategies --scenes slab --levels 1 --strategies analytic,ratio-global --quiet)
+sky_ref_cli_fails(cli_strategies_unknown_scene "--scenes: unknown name 'mars'" strategies --scenes mars)
+sky_ref_cli_fails(cli_strategies_levels_range "--levels must be a whole number in \\[1, 8\\]" strategies --levels 9)
+sky_ref_cli_fails(cli_strategies_plot_needs_out "--plot-dir needs --out" strategies --scenes slab --plot-dir .)
