@@ -6,7 +6,8 @@
 //
 // The shape follows pbrt-v4 (src/pbrt/media.h): a medium answers point queries and hands out
 // majorants along a ray (strategy_majorants.h); the estimators (strategy_tracking.h) walk them.
-// Besides, each medium gives what the non-tracking strategies need: conservative bounds of
+// Ray parameters are t >= 0 from the ray's origin everywhere. Besides, each medium gives what the
+// non-tracking strategies need: conservative bounds of
 // sigma_t over an axis-aligned box (the min-max grid and the kd-tree are built from them), where
 // along a ray sigma_t has kinks or is certainly 0 (the deterministic quadratures cut there), and
 // closed forms of the optical depth and its inverse where its profile has them.

@@ -125,7 +125,9 @@ StrategyFactory::PathStrategy StrategyFactory::path(const std::string& name, int
 }
 
 double StrategyRow::rmse() const {
-  if (unbiased) return std::abs(std_error);  // the tests check the mean within 3 sigma of the truth
+  // A deterministic result (or a Monte Carlo run whose samples all agreed) is off by its error.
+  if (!(std_error > 0)) return std::abs(error());
+  if (unbiased) return std_error;  // the tests check the mean within 3 sigma of the truth
   const double e2 = error() * error();
   const double bias2 = std::max(0.0, e2 - std_error * std_error - truth_se * truth_se);
   return std::sqrt(std_error * std_error + bias2);
@@ -263,13 +265,14 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
         "radiance", "orders", false);
   }
   if (!o.transmittance) return;
-  // The camera ray's transmittance: truth by exact quadrature.
-  const RayExtent e = pb.medium->extent(pb.camera);
+  // The transmittance of the scene's shadow ray: truth by exact quadrature.
+  RenderProblem shadow = pb;
+  shadow.camera = scene.shadow_ray;
+  const RayExtent e = pb.medium->extent(shadow.camera);
+  if (e.empty || e.hits_surface || !(e.t_out > e.t_in)) return;
   TrackStats tst;
-  double T_truth = 1;
-  if (e.hits_surface) T_truth = 0;
-  else if (!e.empty) T_truth = std::exp(-opticalDepth(*pb.medium, pb.camera, e.t_in, e.t_out, tst, {1e-10, 1e-12, 700}));
-  if (!(T_truth > 1e-12)) return;  // a ray into the ground or an opaque cloud: nothing to compare
+  const double T_truth = std::exp(-opticalDepth(*pb.medium, shadow.camera, e.t_in, e.t_out, tst, {1e-10, 1e-12, 700}));
+  if (!(T_truth > 1e-12)) return;
   auto tbase = [&](const std::string& name, bool unbiased, int k) {
     StrategyRow r = base("transmittance", name, unbiased, k);
     r.truth = T_truth;
@@ -287,7 +290,7 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
       Rng rng(o.seed, 0);
       const auto est = makeMarchTransmittance(m);
       const double c0 = processCpuSeconds();
-      r.estimate = est->estimate(*pb.medium, pb.camera, e.t_in, e.t_out, rng, s);
+      r.estimate = est->estimate(*pb.medium, shadow.camera, e.t_in, e.t_out, rng, s);
       r.cpu_seconds = processCpuSeconds() - c0;
       r.evaluations = s.evaluations;
       r.budget = s.evaluations;
@@ -309,7 +312,7 @@ void runStrategies(const StrategyScene& scene, const SweepOptions& o, const std:
         RunOptions run = ro;
         run.samples = times4k(scene.base_samples, k);
         run.seed = o.seed + 5 + static_cast<std::uint64_t>(k) * 1000003;
-        fill(r, transmittanceAlongCamera(pb, *est, run));
+        fill(r, transmittanceAlongCamera(shadow, *est, run));
         r.budget_unit = "samples";
         r.memory_bytes = m->memoryBytes();
         if (o.progress) progressLine(r);

@@ -14,8 +14,9 @@
 //   photon-map, photon-map-small     beam radiance estimate at r0 and r0 / 4 (biased)
 //   photon-map-progressive           radius shrinking from r0 (consistent)
 //   orders                           successive orders on coarse grids (earth scenes)
-// Transmittance of the camera ray (truth: exact quadrature): march-fixed, march-adaptive,
-//   track-length-*, ratio-*, residual-ratio-* on global / grid / kdtree / native.
+// Transmittance of the scene's shadow ray (StrategyScene::shadow_ray; truth: exact quadrature):
+//   march-fixed, march-adaptive, track-length-*, ratio-*, residual-ratio-* on global / grid /
+//   kdtree / native.
 // Budget level k: paths base_samples 4^k; march step h0 2^(-k/2), tolerance tol0 4^-k; photons
 // per pass base_photons 4^k (8 passes); progressive: 8 4^k passes of base_photons; orders: grid
 // k of four. A strategy stops at the first level past max_seconds of CPU time (its last run is
@@ -42,8 +43,9 @@ struct StrategyRow {
   bool stopped_early = false;
   std::string knob;          // step, tolerance, radius or grid of the run
   double error() const { return estimate - truth; }
-  // Unbiased strategies: SE (their means are tested against the truths). Biased ones:
-  // sqrt(SE^2 + bias^2), the squared bias estimated as max(0, error^2 - SE^2 - truth_se^2).
+  // SE = 0 (deterministic, or samples that all agreed): |error|. Unbiased strategies: SE (their
+  // means are tested against the truths). Biased ones: sqrt(SE^2 + bias^2), the squared bias
+  // estimated as max(0, error^2 - SE^2 - truth_se^2).
   double rmse() const;
   // 1 / (MSE t) with the relative MSE (rmse / truth)^2: comparable across scenes, s^-1
   // (infinite for an exact deterministic result).

@@ -54,6 +54,13 @@ Vec3 cloudEntry(const CloudField& f) {
   return cam.at(b);
 }
 
+// The noise volumes' sizes, in the descriptions (the truth cache keys on them).
+std::string volumeNote(const CloudSceneSpec& spec) {
+  const clouds::VolumeSizes& v = spec.volume_sizes;
+  return "; noise volumes " + std::to_string(v.base) + "/" + std::to_string(v.detail) + "/" + std::to_string(v.curl) +
+         "/" + std::to_string(v.weather);
+}
+
 Sun cloudSun(const CloudSceneSpec& spec) {
   Sun s;
   s.to_sun = direction(spec.sun_zenith_deg, spec.sun_azimuth_deg);
@@ -78,6 +85,20 @@ void commonCloudKnobs(StrategyScene& s) {
 }
 
 }  // namespace
+
+void setShadowRay(StrategyScene& s) {
+  const Medium& m = *s.problem.medium;
+  const Ray& cam = s.problem.camera;
+  const RayExtent e = m.extent(cam);
+  Vec3 x = cam.o;
+  if (!e.empty && e.t_out > e.t_in) {
+    TrackStats st;
+    const double total = opticalDepth(m, cam, e.t_in, e.t_out, st);
+    const double t = invertOpticalDepth(m, cam, e.t_in, e.t_out, std::min(1.0, 0.5 * total), st);
+    x = cam.at(std::isfinite(t) ? t : 0.5 * (e.t_in + e.t_out));
+  }
+  s.shadow_ray = {x, s.problem.sun.to_sun};
+}
 
 StrategyScene makeSlabScene() {
   StrategyScene s;
@@ -107,6 +128,7 @@ StrategyScene makeSlabScene() {
   s.grid_cells = 16;
   s.kdtree.traversal_cost = kTraversalSlab;
   s.storage = "analytic (homogeneous)";
+  setShadowRay(s);
   return s;
 }
 
@@ -141,6 +163,7 @@ StrategyScene makeEarthScene(bool orbit) {
   s.kdtree.max_nodes = 1 << 18;
   s.kdtree.traversal_cost = kTraversalEarth;
   s.storage = "analytic (exponential and tent profiles)";
+  setShadowRay(s);
   return s;
 }
 
@@ -184,6 +207,8 @@ StrategyScene makeCloudScene(const CloudSceneSpec& spec) {
   commonCloudKnobs(s);
   s.kdtree.traversal_cost = kTraversalCloud;
   s.storage = "procedural: noise volumes + weather map (cloud_field.h)";
+  s.description += volumeNote(spec);
+  setShadowRay(s);
   return s;
 }
 
@@ -259,6 +284,8 @@ StrategyScene makeCloudGridScene(const CloudSceneSpec& spec) {
   s.storage = "3D grid, trilinear";
   s.kdtree.traversal_cost = kTraversalGrid;
   s.elements = g->values.size();
+  s.description += volumeNote(spec);
+  setShadowRay(s);
   return s;
 }
 
@@ -281,6 +308,8 @@ StrategyScene makeCloudPointsScene(const CloudSceneSpec& spec) {
   s.storage = "point set + BVH";
   s.kdtree.traversal_cost = kTraversalPoints;
   s.elements = ps.particles.size();
+  s.description += volumeNote(spec);
+  setShadowRay(s);
   return s;
 }
 

@@ -32,6 +32,9 @@ namespace sky::ref::strategy {
 struct StrategyScene {
   std::string name, description;
   RenderProblem problem;
+  // A typical shadow ray, for the transmittance estimators: towards the sun from the point where
+  // the camera ray's optical depth reaches min(1, half its total) (setShadowRay).
+  Ray shadow_ray;
   PhotonEmitter emitter;
   double truth = 0, truth_se = 0;  // radiance and its uncertainty (0 for a table value)
   std::string truth_source;
@@ -49,6 +52,8 @@ struct StrategyScene {
   std::shared_ptr<const Atmosphere> atmosphere;
   ViewQuery query;
 };
+
+void setShadowRay(StrategyScene& scene);
 
 StrategyScene makeSlabScene();
 // 550 nm. truth left 0: computeOrdersTruth fills it.

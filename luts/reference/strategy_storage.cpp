@@ -38,11 +38,12 @@ std::vector<StorageRow> compareStorage(const CloudSceneSpec& spec, const std::ve
     const Vec3 p{box.lo.x + rng.uniform() * (box.hi.x - box.lo.x), box.lo.y + rng.uniform() * (box.hi.y - box.lo.y),
                  box.lo.z + rng.uniform() * (box.hi.z - box.lo.z)};
     const double cz = 2 * rng.uniform() - 1, phi = 2 * std::numbers::pi * rng.uniform(), sz = std::sqrt(1 - cz * cz);
-    const Ray r{p, {sz * std::cos(phi), sz * std::sin(phi), cz}};
+    const Ray line{p, {sz * std::cos(phi), sz * std::sin(phi), cz}};
     double a = -1e9, b = 1e9;
-    box.clip(r, a, b);
-    ray_list.push_back(r);
-    spans.emplace_back(a, b);
+    box.clip(line, a, b);
+    // From the box entry: the media take t >= 0 (the cloud's shell intervals start at the origin).
+    ray_list.push_back({line.at(a), line.d});
+    spans.emplace_back(0.0, b - a);
   }
   auto depths = [&](const Medium& m) {
     std::vector<double> tau(ray_list.size());

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -73,12 +74,41 @@ void plotScene(const std::string& csv, const std::string& scene, const std::stri
   std::filesystem::rename(tmp, png);
 }
 
+// The path-traced truths (minutes each) kept between runs: one tab-separated line per scene,
+// scene, truth paths, truth, its SE, description, source; reused when all but the values match.
+struct TruthCache {
+  std::string path;
+  bool lookup(StrategyScene& s, long paths) const {
+    std::ifstream f(path);
+    std::string line;
+    while (std::getline(f, line)) {
+      std::vector<std::string> c;
+      std::stringstream ss(line);
+      std::string item;
+      while (std::getline(ss, item, '\t')) c.push_back(item);
+      if (c.size() != 6 || c[0] != s.name || c[1] != std::to_string(paths) || c[4] != s.description) continue;
+      s.truth = std::stod(c[2]);
+      s.truth_se = std::stod(c[3]);
+      s.truth_source = c[5] + " (cached in " + path + ")";
+      return true;
+    }
+    return false;
+  }
+  void store(const StrategyScene& s, long paths) const {
+    std::ofstream f(path, std::ios::app);
+    char v[64];
+    std::snprintf(v, sizeof v, "%.17g\t%.17g", s.truth, s.truth_se);
+    f << s.name << '\t' << paths << '\t' << v << '\t' << s.description << '\t' << s.truth_source << '\n';
+    if (!f) throw std::runtime_error("--truth-cache: cannot append to " + path);
+  }
+};
+
 }  // namespace
 
 int runStrategiesCommand(int argc, char** argv) {
   ArgParser p("strategies",
               "[--scenes LIST] [--strategies LIST] [--levels N] [--max-seconds S] [--truth-paths N] "
-              "[--cloud-scene FILE] [--quick] [--no-transmittance] [--seed S] [--threads N] [--out FILE.csv] "
+              "[--cloud-scene FILE] [--truth-cache FILE] [--quick] [--no-transmittance] [--seed S] [--threads N] [--out FILE.csv] "
               "[--efficiency FILE.csv] [--storage FILE.csv] [--plot-dir DIR] [--quiet]",
               "Runs every participating-media strategy of the reference (free-flight sampling: uniform,\n"
               "analytic inversion, fixed and adaptive marching, delta tracking on a global majorant, a\n"
@@ -98,6 +128,8 @@ int runStrategiesCommand(int argc, char** argv) {
   p.option("--max-seconds", "S", "CPU seconds per run before a strategy stops climbing, [0.1, 1e5]", "60");
   p.option("--truth-paths", "N", "paths of the cloud / grid / points truths, [1000, 1e9]", "2000000 (--quick: 100000)");
   p.option("--cloud-scene", "FILE", "scene file whose clouds the cloud scenes use", SKY_REF_DEMO_CLOUD_SCENE);
+  p.option("--truth-cache", "FILE", "reuse the cloud / grid / points truths kept there (same scene and --truth-paths), "
+           "append the ones computed");
   p.toggle("--quick", "small noise volumes, coarse column and orders grids, 2 levels: a smoke run");
   p.toggle("--no-transmittance", "skip the transmittance strategies");
   p.option("--seed", "S", "random seed, [0, 9e15]", "1");
@@ -125,7 +157,7 @@ int runStrategiesCommand(int argc, char** argv) {
   so.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
   so.progress = !p.has("--quiet");
   const long truth_paths = p.integer("--truth-paths", 1000, 1000000000L, quick ? 100000 : 2000000);
-  for (const char* f : {"--out", "--efficiency", "--storage"})
+  for (const char* f : {"--out", "--efficiency", "--storage", "--truth-cache"})
     if (p.has(f)) checkDirectory(f, p.text(f), true);
   if (p.has("--plot-dir")) {
     if (!p.has("--out")) throw UsageError("--plot-dir needs --out (gnuplot reads the rows from that file)");
@@ -162,13 +194,21 @@ int runStrategiesCommand(int argc, char** argv) {
     if (name == "slab") list.push_back(makeSlabScene());
     if (name == "earth-ground") list.push_back(makeEarthScene(false));
     if (name == "earth-orbit") list.push_back(makeEarthScene(true));
+    const TruthCache cache{p.text("--truth-cache")};
+    const bool cached = !cache.path.empty();
     if (name == "cloud") {
       list.push_back(makeCloudScene(cs));
-      computeCloudTruth(list.back(), cs, truth_paths, so.threads, so.progress);
+      if (!cached || !cache.lookup(list.back(), truth_paths)) {
+        computeCloudTruth(list.back(), cs, truth_paths, so.threads, so.progress);
+        if (cached) cache.store(list.back(), truth_paths);
+      }
     }
     if (name == "grid" || name == "points") {
       list.push_back(name == "grid" ? makeCloudGridScene(cs) : makeCloudPointsScene(cs));
-      computeSelfTruth(list.back(), truth_paths, so.threads, so.progress);
+      if (!cached || !cache.lookup(list.back(), truth_paths)) {
+        computeSelfTruth(list.back(), truth_paths, so.threads, so.progress);
+        if (cached) cache.store(list.back(), truth_paths);
+      }
     }
   }
   std::vector<StrategyScene*> earth;

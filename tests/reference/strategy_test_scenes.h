@@ -22,6 +22,11 @@ struct TestScene {
   StrategyScene scene;  // problem.max_orders set; truth and truth_se filled
   long paths = 0;       // per seed for the path-traced strategies
   long quadrature_paths = 0;  // per seed for uniform and analytic (0: not run, too slow there)
+  // Slow suite, optically thick scenes: the same scene at order 1 with its single-scattering
+  // truth, for uniform sampling (with all orders its weight is a product of per-bounce factors
+  // of up to sigma_t L / P_c ~ 60 in the cloud: the sample mean of 1e4 paths sits far below the
+  // mean and its standard error is meaningless; measured -48% +- 5% on the grid column).
+  std::shared_ptr<StrategyScene> order1;
 };
 
 #ifdef SKY_DEMO_CLOUD_SCENE
@@ -60,20 +65,30 @@ inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 4
 #ifdef SKY_DEMO_CLOUD_SCENE
   const CloudSceneSpec cs = demoCloudSpec(full);
   TestScene cloud{makeCloudScene(cs), full ? 20000 : 2000, full ? 400 : 0};
-  if (full) computeCloudTruth(cloud.scene, cs, truth_paths, 0, false);
-  else computeCloudSingleScatteringTruth(cloud.scene, cs);
+  if (full) {
+    computeCloudTruth(cloud.scene, cs, truth_paths, 0, false);
+    cloud.order1 = std::make_shared<StrategyScene>(cloud.scene);
+    computeCloudSingleScatteringTruth(*cloud.order1, cs);
+  } else {
+    computeCloudSingleScatteringTruth(cloud.scene, cs);
+  }
   out.push_back(std::move(cloud));
   for (bool points : {false, true}) {
     TestScene col{points ? makeCloudPointsScene(cs) : makeCloudGridScene(cs), full ? 20000 : 2000,
                   full ? 400 : (points ? 150 : 300)};
+    auto single = [](StrategyScene& sc) {
+      sc.problem.max_orders = 1;
+      const QuadratureEstimate q = singleScatteringQuadrature(sc.problem);
+      sc.truth = q.value;
+      sc.truth_se = q.error;
+      sc.truth_source = "deterministic single-scattering quadrature";
+    };
     if (full) {
       computeSelfTruth(col.scene, truth_paths, 0, false);
+      col.order1 = std::make_shared<StrategyScene>(col.scene);
+      single(*col.order1);
     } else {
-      col.scene.problem.max_orders = 1;
-      const QuadratureEstimate q = singleScatteringQuadrature(col.scene.problem);
-      col.scene.truth = q.value;
-      col.scene.truth_se = q.error;
-      col.scene.truth_source = "deterministic single-scattering quadrature";
+      single(col.scene);
     }
     out.push_back(std::move(col));
   }
