@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "cloud_image.h"
 #include "parallel.h"
 #include "strategy_media.h"

@@ -12,16 +12,12 @@ if(SKY_REF_SLOW_TESTS)
   gtest_discover_tests(sky_ref_slow_tests PROPERTIES LABELS "slow" DISCOVERY_TIMEOUT 60)
 endif()
 
-# The strategy comparison tests take the cloud layer of a demo scene, read by the engine's scene
-# library (built with the GL targets).
-if(TARGET sky_scene)
-  foreach(t sky_ref_tests sky_ref_slow_tests)
-    if(TARGET ${t})
-      target_link_libraries(${t} PRIVATE sky_scene)
-      target_compile_definitions(${t} PRIVATE SKY_DEMO_CLOUD_SCENE="${PROJECT_SOURCE_DIR}/demo/scenes/clouds.json")
-    endif()
-  endforeach()
-endif()
+# The strategy comparison tests take the cloud layer of a demo scene.
+foreach(t sky_ref_tests sky_ref_slow_tests)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE SKY_DEMO_CLOUD_SCENE="${PROJECT_SOURCE_DIR}/demo/scenes/clouds.json")
+  endif()
+endforeach()
 
 # sky-ref CLI: the atmosphere subcommands' help and their error messages (flag + allowed range).
 function(sky_ref_cli_test name regex)

@@ -7,7 +7,7 @@
 
 #include <cstdio>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/majorant_kdtree.h"
 #include "reference/strategy_path_tracer.h"
 #include "strategy_test_util.h"

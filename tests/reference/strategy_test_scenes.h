@@ -9,12 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "reference/atmosphere_file.h"
+#include "sky/model/atmosphere_file.h"
 #include "reference/single_scattering.h"
 #include "reference/strategy_scenes.h"
-#ifdef SKY_DEMO_CLOUD_SCENE
 #include "reference/cloud_scene.h"
-#endif
+#include "sky/scene.h"
 
 namespace sky::ref::strategy::test {
 
@@ -29,7 +28,6 @@ struct TestScene {
   std::shared_ptr<StrategyScene> order1;
 };
 
-#ifdef SKY_DEMO_CLOUD_SCENE
 inline CloudSceneSpec demoCloudSpec(bool full) {
   const sky::Scene scene = sky::loadSceneFile(SKY_DEMO_CLOUD_SCENE);
   CloudSceneSpec cs;
@@ -43,7 +41,6 @@ inline CloudSceneSpec demoCloudSpec(bool full) {
   }
   return cs;
 }
-#endif
 
 inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 400000) {
   std::vector<TestScene> out;
@@ -62,7 +59,6 @@ inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 4
     std::vector<StrategyScene*> earth{&out[1].scene, &out[2].scene};
     computeOrdersTruth(earth, {});
   }
-#ifdef SKY_DEMO_CLOUD_SCENE
   const CloudSceneSpec cs = demoCloudSpec(full);
   TestScene cloud{makeCloudScene(cs), full ? 20000 : 2000, full ? 400 : 0};
   if (full) {
@@ -92,7 +88,6 @@ inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 4
     }
     out.push_back(std::move(col));
   }
-#endif
   return out;
 }
 
