@@ -2,12 +2,14 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
-add_library(sky_cli_args STATIC src/cli_args.cpp)
-target_include_directories(sky_cli_args PUBLIC src)
-target_link_libraries(sky_cli_args PRIVATE sky_warnings)
+# sky-render's flag table and its scene, GL-free (the flag fuzzer in tests/fuzz links it too);
+# the parser is the tools' shared one (sky_cli, luts/tools/cli).
+add_library(sky_render_flags STATIC src/render_flags.cpp)
+target_include_directories(sky_render_flags PUBLIC src)
+target_link_libraries(sky_render_flags PUBLIC sky_cli sky_model PRIVATE sky_warnings)
 
 add_executable(sky-render src/sky_render.cpp)
-target_link_libraries(sky-render PRIVATE sky::engine sky_cli_args sky_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(sky-render PRIVATE sky::engine sky_render_flags sky_cli sky_warnings nlohmann_json::nlohmann_json)
 
 # sky-demo is a host like any other: its own GL calls (the window screenshot) go through a
 # loader of its own, not the engine's.
@@ -20,5 +22,5 @@ add_library(sky_demo_glad STATIC ${SKY_DEMO_GLAD_DIR}/src/gl.c)
 target_include_directories(sky_demo_glad PUBLIC ${SKY_DEMO_GLAD_DIR}/include)
 
 add_executable(sky-demo src/sky_demo.cpp)
-target_link_libraries(sky-demo PRIVATE sky::engine sky_demo_glad sky_cli_args sky_warnings glfw PkgConfig::IMGUI
+target_link_libraries(sky-demo PRIVATE sky::engine sky_demo_glad sky_cli sky_warnings glfw PkgConfig::IMGUI
   ${CMAKE_DL_LIBS})

@@ -30,6 +30,19 @@ target_include_directories(sky_ref PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   $<INSTALL_INTERFACE:include/sky>)
 target_link_libraries(sky_ref PUBLIC sky_model Threads::Threads PRIVATE $<BUILD_INTERFACE:sky_warnings> OpenImageIO::OpenImageIO)
 
+# sky_cli: the one command-line parser of every tool (sky-ref here, sky-render, sky-demo and
+# sky-bench too), on CLI11 (Debian libcli11-dev); tools/cli/cli_flags.h states its rules.
+find_package(CLI11 2 REQUIRED CONFIG)
+add_library(sky_cli STATIC tools/cli/cli_flags.cpp)
+target_include_directories(sky_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli)
+target_link_libraries(sky_cli PUBLIC sky_model PRIVATE CLI11::CLI11 sky_warnings)
+
+# sky-ref's subcommands (everything in tools/ but main.cpp) as a library, so the flag fuzzer
+# (tests/fuzz) parses their real flag tables.
 file(GLOB SKY_REF_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
-add_executable(sky-ref ${SKY_REF_TOOL_SOURCES})
-target_link_libraries(sky-ref PRIVATE sky_ref sky_warnings)
+list(REMOVE_ITEM SKY_REF_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/main.cpp)
+add_library(sky_ref_tools STATIC ${SKY_REF_TOOL_SOURCES})
+target_include_directories(sky_ref_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(sky_ref_tools PUBLIC sky_ref sky_cli PRIVATE sky_warnings)
+add_executable(sky-ref tools/main.cpp)
+target_link_libraries(sky-ref PRIVATE sky_ref_tools sky_warnings)

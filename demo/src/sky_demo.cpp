@@ -25,22 +25,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "cli_args.h"
+#include "cli_flags.h"
 #include "sky/context.h"
 #include "sky/renderer.h"
 
 namespace {
-
-using sky::cli::FlagSpec;
-
-const std::vector<FlagSpec> kFlags = {
-    {"--help", false, false, "print this help"},
-    {"--scene", true, false, "JSON scene file to start from"},
-    {"--width", true, false, "window width [64, 8192] (default 1280)"},
-    {"--height", true, false, "window height [64, 8192] (default 720)"},
-    {"--frames", true, false, "quit after this many frames (tests, screenshots) [1, 1000000]"},
-    {"--screenshot", true, false, "after the last frame write PREFIX.exr, PREFIX.png and PREFIX-window.png"},
-};
 
 const char* kPresets[] = {"earth", "clear-sky-2016", "hazy-earth", "mars"};
 const char* kQualities[] = {"low", "default", "high"};
@@ -187,15 +176,24 @@ sky::View cameraView(const Ui& ui, int width, int height) {
 }
 
 int run(int argc, char** argv) {
-  const sky::cli::Args args(argc, argv, kFlags);
-  if (args.has("--help")) {
-    std::cout << sky::cli::helpText("usage: sky-demo [--scene FILE] [--width W] [--height H]", kFlags);
-    return 0;
+  sky::cli::Flags args("sky-demo", "[--scene FILE] [--width W] [--height H] [--frames N] [--screenshot PREFIX]",
+                       "The interactive window: right drag looks, W/S fly, A/D turn, Q/E down/up, arrows move the\n"
+                       "sun, F12 writes a screenshot, Esc quits.");
+  args.addText("--scene", "FILE", "JSON scene file to start from");
+  args.addInteger("--width", "W", 64, 8192, "window width [64, 8192]", "1280");
+  args.addInteger("--height", "H", 64, 8192, "window height [64, 8192]", "720");
+  args.addInteger("--frames", "N", 1, 1000000, "quit after this many frames (tests, screenshots) [1, 1000000]");
+  args.addText("--screenshot", "PREFIX", "after the last frame write PREFIX.exr, PREFIX.png and PREFIX-window.png");
+  if (!args.parse(argc, argv)) return 0;
+  if (args.has("--screenshot")) {
+    const std::string prefix = args.text("--screenshot");
+    args.checkOutputs({{"--screenshot", prefix + ".exr"}, {"--screenshot", prefix + ".png"},
+                       {"--screenshot", prefix + "-window.png"}});
   }
-  sky::Scene scene = args.has("--scene") ? sky::loadSceneFile(args.str("--scene")) : sky::Scene{};
-  const int width = args.has("--width") ? args.integer("--width", 64, 8192) : 1280;
-  const int height = args.has("--height") ? args.integer("--height", 64, 8192) : 720;
-  const long max_frames = args.has("--frames") ? args.integer("--frames", 1, 1000000) : -1;
+  sky::Scene scene = args.has("--scene") ? sky::loadSceneFile(args.text("--scene")) : sky::Scene{};
+  const int width = static_cast<int>(args.integer("--width", 1280));
+  const int height = static_cast<int>(args.integer("--height", 720));
+  const long max_frames = static_cast<long>(args.integer("--frames", -1));
 
   glfwSetErrorCallback(glfwError);
   if (!glfwInit()) throw std::runtime_error("GLFW could not initialise (no display? run it under xvfb-run)");
@@ -303,7 +301,7 @@ int run(int argc, char** argv) {
       renderer.blitTonemapped(0, fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       const bool last_frame = max_frames >= 0 && frame + 1 == max_frames;
-      if (last_frame && args.has("--screenshot")) screenshot(renderer, args.str("--screenshot"), fb_w, fb_h);
+      if (last_frame && args.has("--screenshot")) screenshot(renderer, args.text("--screenshot"), fb_w, fb_h);
       if (glfwGetKey(window, GLFW_KEY_F12) == GLFW_PRESS) {
         char name[64];
         std::snprintf(name, sizeof name, "sky-demo-%ld", static_cast<long>(std::time(nullptr)));

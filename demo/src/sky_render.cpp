@@ -1,134 +1,20 @@
 // sky-render: renders a scene offscreen (EGL or OSMesa) and writes physical float EXR and/or
 // tone-mapped PNG, printing where it wrote them and how long each pass took.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli_args.h"
+#include "cli_flags.h"
+#include "render_flags.h"
 #include "sky/context.h"
+#include "sky/model/output_file.h"
 #include "sky/renderer.h"
 #include "sky/testing.h"
 
 namespace {
 
-using sky::cli::FlagSpec;
 using sky::cli::UsageError;
-
-const std::vector<FlagSpec> kFlags = {
-    {"--help", false, false, "print this help"},
-    {"--backend", true, false, "egl|osmesa (default egl: EGL surfaceless, device platform as fallback)"},
-    {"--preset", true, false, "atmosphere preset name (default earth)"},
-    {"--atmosphere", true, false, "JSON atmosphere file (instead of --preset)"},
-    {"--scene", true, false, "JSON scene file; the flags below override its fields"},
-    {"--width", true, false, "image width in pixels [1, 8192] (default 640)"},
-    {"--height", true, false, "image height in pixels [1, 8192] (default 360)"},
-    {"--projection", true, false, "perspective|equirect (equirect: column 0 looks towards the sun's azimuth)"},
-    {"--camera-altitude", true, false, "camera altitude above the ground, m [0, 1e8]"},
-    {"--camera-heading", true, false, "azimuth the camera looks towards, degrees [-360, 360]"},
-    {"--camera-pitch", true, false, "elevation of the view axis, degrees [-90, 90]"},
-    {"--fov", true, false, "vertical field of view, degrees [1, 179]"},
-    {"--sun-zenith", true, false, "sun zenith angle, degrees [0, 180]"},
-    {"--sun-azimuth", true, false, "sun azimuth, degrees [-360, 360]"},
-    {"--primary-steps", true, false, "brute-force march: steps along the view ray [1, 1024]"},
-    {"--light-steps", true, false, "brute-force march: steps towards the sun [1, 256]"},
-    {"--ev100", true, false, "exposure value for the PNG, EV100 [-10, 30] (default 14)"},
-    {"--frames", true, false, "render this many frames and report the median pass times [1, 1000]"},
-    {"--rebuild-luts", false, false, "rebuild every LUT in each timed frame (to time the LUT passes)"},
-    {"--method", true, false, "sky method: lut|per_pixel|brute_force (default lut)"},
-    {"--multiple-scattering", true, false, "LUT pipeline's model: hillaire|directional (default directional)"},
-    {"--quality", true, false, "LUT quality level: low|default|high (docs/bench; default: the scene's)"},
-    {"--cloud-pass", true, false, "cloud march as a fragment|compute pass (scenes with clouds.enabled)"},
-    {"--cloud-steps", true, false, "cloud march view steps [1, 1024] (clouds.quality.steps)"},
-    {"--cloud-light-steps", true, false, "cloud march sun light steps [0, 64] (clouds.quality.light_steps)"},
-    {"--cloud-reprojection", true, false,
-     "cloud temporal reprojection: 0 off, or march 1 of 1|4|16 pixels per frame (clouds.quality.reprojection)"},
-    {"--out", true, true, "output FILE.exr (float, physical) or FILE.png (tone-mapped sRGB); repeatable"},
-    {"--stats", true, false, "write FILE.json: renderer, GL version, backend, plan, per-pass times"},
-    {"--plan", false, false, "print the frame plan and exit without rendering"},
-};
-
-const char* kUsage =
-    "usage: sky-render [--backend egl|osmesa] [--preset NAME | --atmosphere FILE | --scene FILE]\n"
-    "                  [--width W] [--height H] [--projection perspective|equirect] ...\n"
-    "                  --out FILE.exr|FILE.png [--out ...] [--stats FILE.json]\n"
-    "Renders the scene offscreen. Radiance in the EXR is W m^-2 sr^-1 nm^-1 at 680/550/440 nm.";
-
-// Checks up front that `path` can be created, so a long render does not end in a lost file.
-void checkWritable(const std::string& flag, const std::string& path) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
-  if (!std::filesystem::is_directory(dir)) throw UsageError(flag + " " + path + ": directory does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(flag + " " + path + ": directory is not writable");
-  if (std::filesystem::is_directory(p)) throw UsageError(flag + " " + path + ": is a directory");
-}
-
-sky::Scene sceneFromArgs(const sky::cli::Args& args) {
-  sky::Scene s = args.has("--scene") ? sky::loadSceneFile(args.str("--scene")) : sky::Scene{};
-  if (args.has("--preset") && args.has("--atmosphere")) throw UsageError("give --preset or --atmosphere, not both");
-  if (args.has("--preset")) s.atmosphere = {args.str("--preset"), ""};
-  if (args.has("--atmosphere")) s.atmosphere = {"", args.str("--atmosphere")};
-  if (args.has("--width")) s.width = args.integer("--width", 1, 8192);
-  if (args.has("--height")) s.height = args.integer("--height", 1, 8192);
-  if (args.has("--projection")) {
-    try {
-      s.camera.projection = sky::parseProjection(args.str("--projection"));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--projection must be perspective|equirect (got '" + args.str("--projection") + "')");
-    }
-  }
-  if (args.has("--camera-altitude")) s.camera.altitude_m = args.number("--camera-altitude", 0, 1e8);
-  if (args.has("--camera-heading")) s.camera.heading_deg = args.number("--camera-heading", -360, 360);
-  if (args.has("--camera-pitch")) s.camera.pitch_deg = args.number("--camera-pitch", -90, 90);
-  if (args.has("--fov")) s.camera.fov_deg = args.number("--fov", 1, 179);
-  if (args.has("--sun-zenith")) s.sun.zenith_deg = args.number("--sun-zenith", 0, 180);
-  if (args.has("--sun-azimuth")) s.sun.azimuth_deg = args.number("--sun-azimuth", -360, 360);
-  if (args.has("--primary-steps")) s.sky_march.primary_steps = args.integer("--primary-steps", 1, 1024);
-  if (args.has("--light-steps")) s.sky_march.light_steps = args.integer("--light-steps", 1, 256);
-  if (args.has("--ev100")) s.exposure.ev100 = args.number("--ev100", -10, 30);
-  if (args.has("--multiple-scattering")) {
-    try {
-      s.sky.multiple_scattering = sky::parseMultipleScattering(args.str("--multiple-scattering"));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--multiple-scattering must be hillaire|directional (got '" +
-                       args.str("--multiple-scattering") + "')");
-    }
-  }
-  if (args.has("--quality")) {
-    try {
-      s.sky.quality = sky::atmosphereQualityLevel(args.str("--quality"));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--quality must be low|default|high (got '" + args.str("--quality") + "')");
-    }
-  }
-  if (args.has("--cloud-pass")) {
-    try {
-      s.clouds.quality.pass = sky::parseCloudPass(args.str("--cloud-pass"));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--cloud-pass must be fragment|compute (got '" + args.str("--cloud-pass") + "')");
-    }
-  }
-  if (args.has("--cloud-steps")) s.clouds.quality.steps = args.integer("--cloud-steps", 1, 1024);
-  if (args.has("--cloud-light-steps")) s.clouds.quality.light_steps = args.integer("--cloud-light-steps", 0, 64);
-  if (args.has("--cloud-reprojection")) {
-    const int n = args.integer("--cloud-reprojection", 0, 16);
-    if (n != 0 && n != 1 && n != 4 && n != 16) throw UsageError("--cloud-reprojection must be 0, 1, 4 or 16");
-    s.clouds.quality.reprojection = n != 0;
-    if (n != 0) s.clouds.quality.reprojection_pixels = n;
-  }
-  if (args.has("--method")) {
-    try {
-      s.sky.method = sky::parseSkyMethod(args.str("--method"));
-    } catch (const std::invalid_argument&) {
-      throw UsageError("--method must be lut|per_pixel|brute_force (got '" + args.str("--method") + "')");
-    }
-  }
-  return s;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -144,27 +30,21 @@ long long samplesPerPixel(const sky::FramePlan& plan, const std::string& name) {
 }
 
 int run(int argc, char** argv) {
-  const sky::cli::Args args(argc, argv, kFlags);
-  if (args.has("--help")) {
-    std::cout << sky::cli::helpText(kUsage, kFlags);
-    return 0;
-  }
-  // parseBackend's std::invalid_argument names the flag; runTool turns it into exit status 2.
-  const sky::Backend backend = args.has("--backend") ? sky::parseBackend(args.str("--backend")) : sky::Backend::Egl;
-  const sky::Scene scene = sceneFromArgs(args);
+  sky::cli::Flags args("sky-render", sky::render::kUsage, sky::render::kDescription);
+  sky::render::declareFlags(args);
+  if (!args.parse(argc, argv)) return 0;
+  const sky::Backend backend = sky::parseBackend(args.text("--backend", "egl"));
+  const sky::Scene scene = sky::render::sceneFromFlags(args);
   const std::vector<std::string> outs = args.all("--out");
   bool want_png = false;
-  for (const std::string& o : outs) {
-    const std::string ext = std::filesystem::path(o).extension().string();
-    if (ext != ".exr" && ext != ".png") throw UsageError("--out " + o + ": must end in .exr or .png");
-    want_png = want_png || ext == ".png";
-    checkWritable("--out", o);
-  }
-  if (args.has("--stats")) checkWritable("--stats", args.str("--stats"));
+  for (const std::string& o : outs) want_png = want_png || sky::cli::Flags::extensionIs(o, ".png");
   if (outs.empty() && !args.has("--stats") && !args.has("--plan")) {
     throw UsageError("nothing to write: give --out FILE.exr|FILE.png and/or --stats FILE.json");
   }
-  const int frames = args.has("--frames") ? args.integer("--frames", 1, 1000) : 1;
+  // Every output can be written, is a regular file or absent, and names a file of its own,
+  // before the context is made.
+  args.checkOutputs();
+  const int frames = static_cast<int>(args.integer("--frames", 1));
 
   auto context = sky::createOffscreenContext(backend);
   sky::Renderer renderer(*context);
@@ -208,8 +88,12 @@ int run(int argc, char** argv) {
     passes.push_back({{"name", name}, {"gpu_ms", g}, {"wall_ms", c}, {"frames", frames}});
   }
   for (const std::string& o : outs) {
-    const bool png = std::filesystem::path(o).extension() == ".png";
-    sky::writeImageFile(o, png ? renderer.readTonemapped() : renderer.readRadiance());
+    const bool png = sky::cli::Flags::extensionIs(o, ".png");
+    try {
+      sky::writeImageFile(o, png ? renderer.readTonemapped() : renderer.readRadiance());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--out ") + e.what());
+    }
     std::printf("  wrote %s (%s)\n", o.c_str(), png ? "tone-mapped sRGB, 8-bit" : "float, W m^-2 sr^-1 nm^-1");
   }
   if (context->glErrorCount() != 0) {
@@ -228,14 +112,8 @@ int run(int argc, char** argv) {
          }()},
         {"method", sky::skyMethodName(scene.sky.method)},
         {"plan", nlohmann::json::parse(renderer.plan().toJson())["passes"]}, {"passes", passes}};
-    const std::string path = args.str("--stats");
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream f(tmp);
-      f << stats.dump(2) << "\n";
-      if (!f) throw std::runtime_error("--stats " + path + ": write failed");
-    }
-    std::filesystem::rename(tmp, path);
+    const std::string path = args.text("--stats");
+    sky::model::writeOutputFile("--stats", path, stats.dump(2) + "\n");
     std::printf("  wrote %s\n", path.c_str());
   }
   return 0;

@@ -1,12 +1,13 @@
 #include "lut_file.h"
 
-#include <unistd.h>
-
+#include <cerrno>
 #include <cstdio>
-#include <filesystem>
+#include <cstring>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
+
+#include "sky/model/output_file.h"
 
 namespace sky::ref {
 
@@ -17,30 +18,26 @@ void writeLutExr(const std::string& path, const LutImage& lut, const std::vector
     throw std::runtime_error(path + ": LUT has an inconsistent size");
   if (channel_names.size() != static_cast<size_t>(lut.channels))
     throw std::runtime_error(path + ": one channel name per LUT channel is needed");
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
+  // A locked temporary beside the target (sky/model/output_file.h), renamed into place.
+  model::OutputFile file("", path);
   auto out = OIIO::ImageOutput::create("exr");
-  if (!out) throw std::runtime_error(path + ": no EXR writer (" + OIIO::geterror() + ")");
+  if (!out) throw std::runtime_error(path + ": no EXR writer");
   OIIO::ImageSpec spec(lut.width, lut.height, lut.channels, OIIO::TypeDesc::FLOAT);
   spec.channelnames = channel_names;
   spec.attribute("compression", "zip");
   spec.attribute("sky:row_order", "scanline y = texel row y, v = (y + 0.5) / height (GL readback order)");
   for (const auto& [key, value] : attributes) spec.attribute("sky:" + key, value);
-  if (!out->open(tmp.string(), spec))
-    throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
+  errno = 0;
+  if (!out->open(file.tempPath(), spec)) {
+    (void)out->geterror();  // OpenImageIO's text stays out of the message
+    throw std::invalid_argument(path + ": cannot open for writing (" + std::strerror(errno ? errno : EIO) + ")");
+  }
   const std::vector<float> pixels(lut.values.begin(), lut.values.end());
-  const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": write failed (" + out->geterror() + ")");
+  if (!(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close())) {
+    (void)out->geterror();
+    throw std::invalid_argument(path + ": write failed (" + std::strerror(errno ? errno : EIO) + ")");
   }
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename the finished file into place (" + ec.message() + ")");
-  }
+  file.commit();
 }
 
 LutImage readLutExr(const std::string& path, const std::vector<std::string>& channel_names) {

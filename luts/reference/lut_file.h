@@ -3,7 +3,7 @@
 // (linked privately by sky_ref; the engine has its own writer, and the reference must not depend
 // on the engine). Scanline y of the file is texel row y of the LUT (v = (y + 0.5) / height), the
 // order the GPU texture is read back in, so file and texture compare texel by texel without a flip
-// (image viewers show the LUT upside down). Written to a temporary name beside the target and
+// (image viewers show the LUT upside down). Written to a locked temporary beside the target and
 // renamed into place, so a reader never sees a half-written file.
 #include <string>
 #include <utility>
@@ -16,7 +16,8 @@ namespace sky::ref {
 using LutAttributes = std::vector<std::pair<std::string, std::string>>;
 
 // `channel_names` has one name per channel of `lut`; `attributes` become string metadata
-// ("sky:" is prefixed to each key). Throws std::runtime_error naming the path on failure.
+// ("sky:" is prefixed to each key). Written through sky/model/output_file.h: a path that cannot
+// be written throws std::invalid_argument naming it; an inconsistent LUT std::runtime_error.
 void writeLutExr(const std::string& path, const LutImage& lut, const std::vector<std::string>& channel_names,
                  const LutAttributes& attributes = {});
 // Reads the named channels, in the order given (EXR stores channels sorted by name, so the

@@ -9,15 +9,16 @@
 namespace sky::ref::tools {
 
 void addAtmosphereFlags(ArgParser& p) {
-  p.option("--preset", "NAME", "atmosphere preset: earth, clear-sky-2016, hazy-earth, mars", "earth");
-  p.option("--atmosphere", "FILE", "JSON atmosphere file (instead of --preset), see luts/atmospheres/");
-  p.option("--wavelengths", "LIST", "comma-separated wavelengths in nm, within the tables' range", "680,550,440");
+  p.addText("--preset", "NAME", "atmosphere preset: earth, clear-sky-2016, hazy-earth, mars", "earth");
+  p.addText("--atmosphere", "FILE", "JSON atmosphere file (instead of --preset), see luts/atmospheres/");
+  p.addNumbers("--wavelengths", "LIST", model::limits::kWavelengthNm,
+               "comma-separated wavelengths in nm, within the tables' range", "680,550,440");
 }
 
 void addOrdersFlags(ArgParser& p) {
-  p.option("--orders", "N|all", "scattering orders to include, N in [1, 1000]", "all");
-  p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
-  p.toggle("--quiet", "no progress lines on stderr");
+  p.addInteger("--orders", "N|all", 1, 1000, "scattering orders to include, N in [1, 1000], or all", "all", "all");
+  p.addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
+  p.addToggle("--quiet", "no progress lines on stderr");
 }
 
 double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
@@ -25,7 +26,7 @@ double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
 Atmosphere atmosphereFromFlags(const ArgParser& p) {
   if (p.has("--preset") && p.has("--atmosphere"))
     throw UsageError("give either --preset or --atmosphere, not both");
-  const auto wl = p.numbers("--wavelengths", 1e-3, 1e6, model::channelWavelengths());
+  const auto wl = p.numbers("--wavelengths", model::channelWavelengths());
   try {
     if (p.has("--atmosphere")) return loadAtmosphereFile(p.text("--atmosphere"), wl);
     return loadPreset(p.text("--preset", "earth"), wl);
@@ -39,15 +40,13 @@ Atmosphere atmosphereFromFlags(const ArgParser& p) {
 }
 
 int ordersFlag(const ArgParser& p) {
-  const std::string v = p.text("--orders", "all");
-  if (v == "all") return -1;
-  return static_cast<int>(p.integer("--orders", 1, 1000, -1));
+  return static_cast<int>(p.integer("--orders", -1));  // "all": -1
 }
 
 OrdersOptions ordersFromFlags(const ArgParser& p) {
   OrdersOptions o;
   o.max_orders = ordersFlag(p);
-  o.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
+  o.threads = static_cast<int>(p.integer("--threads", 0));
   o.progress = !p.has("--quiet");
   return o;
 }

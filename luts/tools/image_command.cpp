@@ -5,11 +5,11 @@
 // standard errors (se.A = 0). Scanline 0 is the top image row, as the GPU capture after its
 // readback flip.
 #include <cstdio>
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "args.h"
 #include "commands.h"
 #include "common_flags.h"
 #include "reference/cloud_scene.h"
@@ -26,7 +26,7 @@ std::string fmtNumber(double v) {
 }  // namespace
 
 int runImageCommand(int argc, char** argv) {
-  ArgParser p("image",
+  ArgParser p("sky-ref image",
               "--scene FILE --out FILE.exr [--width W] [--height H] [--projection perspective|equirect] "
               "[--mode single|full] [--spp N] [--seed S] [--threads N] [--step M] [--sun-step M] [--quiet]",
               "Reference image of the scene's cloud layer alone: per pixel the in-scattered radiance L_c\n"
@@ -37,48 +37,41 @@ int runImageCommand(int argc, char** argv) {
               "--mode full: --spp paths per pixel of all orders (sun by ratio-tracked NEE, the scene's\n"
               "ambient sky light if enabled); SE of the mean. The scene's width, height and\n"
               "projection apply unless overridden. Prints the cost on stderr.");
-  p.option("--scene", "FILE", "JSON scene file (engine scene format, its \"clouds\" object)");
-  p.option("--out", "FILE.exr", "output EXR (written to a temporary file renamed into place)");
-  p.option("--width", "W", "image width in pixels, [1, 8192]", "the scene's");
-  p.option("--height", "H", "image height in pixels, [1, 8192]", "the scene's");
-  p.option("--projection", "perspective|equirect", "camera projection", "the scene's");
-  p.option("--mode", "single|full", "estimator", "single");
-  p.option("--spp", "N", "full: paths per pixel, [2, 10000000]", "64");
-  p.option("--seed", "S", "random seed, [0, 9e15]", "1");
-  p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
-  p.option("--step", "M", "quadrature sub-step of the view ray in m, [0.01, 1000]", "10");
-  p.option("--sun-step", "M", "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "20");
-  p.toggle("--quiet", "no progress lines on stderr");
+  p.addText("--scene", "FILE", "JSON scene file (engine scene format, its \"clouds\" object)");
+  p.addOutput("--out", "FILE.exr", {".exr"}, "output EXR (written to a temporary file renamed into place)");
+  p.addInteger("--width", "W", 1, 8192, "image width in pixels, [1, 8192]", "the scene's");
+  p.addInteger("--height", "H", 1, 8192, "image height in pixels, [1, 8192]", "the scene's");
+  p.addChoice("--projection", {"perspective", "equirect"}, "camera projection", "the scene's");
+  p.addChoice("--mode", {"single", "full"}, "estimator", "single");
+  p.addInteger("--spp", "N", 2, 10000000, "full: paths per pixel, [2, 10000000]", "64");
+  p.addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
+  p.addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
+  p.addNumber("--step", "M", {0.01, 1000}, "quadrature sub-step of the view ray in m, [0.01, 1000]", "10");
+  p.addNumber("--sun-step", "M", {0.01, 1000}, "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "20");
+  p.addToggle("--quiet", "no progress lines on stderr");
   if (!p.parse(argc, argv)) return 0;
   if (!p.has("--scene")) throw UsageError("--scene is required (a JSON scene file)");
   if (!p.has("--out")) throw UsageError("--out is required (an .exr file)");
-  {  // fail before minutes of rendering, not after
-    const std::filesystem::path dir = std::filesystem::absolute(p.text("--out")).parent_path();
-    if (!std::filesystem::is_directory(dir)) throw UsageError("--out: no directory '" + dir.string() + "'");
-  }
+  const bool full = p.text("--mode", "single") == "full";
+  if (!full && (p.has("--spp") || p.has("--seed")))
+    throw UsageError("--spp and --seed apply to --mode full (single is a deterministic quadrature, see --step)");
+  if (full && p.has("--sun-step"))
+    throw UsageError("--sun-step applies to --mode single (full ratio-tracks its shadow rays)");
+  p.checkOutputs();  // fail before minutes of rendering, not after
 
-  sky::Scene scene;
-  try {
-    scene = sky::loadSceneFile(p.text("--scene"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError("--scene " + p.text("--scene") + ": " + e.what());
-  }
-  scene.width = static_cast<int>(p.integer("--width", 1, 8192, scene.width));
-  scene.height = static_cast<int>(p.integer("--height", 1, 8192, scene.height));
-  if (p.has("--projection"))
-    scene.camera.projection = sky::parseProjection(p.choice("--projection", {"perspective", "equirect"}, ""));
+  // The scene reader's messages name the file and the field.
+  sky::Scene scene = sky::loadSceneFile(p.text("--scene"));
+  scene.width = static_cast<int>(p.integer("--width", scene.width));
+  scene.height = static_cast<int>(p.integer("--height", scene.height));
+  if (p.has("--projection")) scene.camera.projection = sky::parseProjection(p.text("--projection"));
 
   CloudImageOptions o;
-  o.mode = p.choice("--mode", {"single", "full"}, "single") == "full" ? CloudImageMode::Full : CloudImageMode::Single;
-  o.spp = static_cast<int>(p.integer("--spp", 2, 10000000, 64));
-  o.seed = static_cast<std::uint64_t>(p.integer("--seed", 0, 9000000000000000L, 1));
-  o.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
-  o.step_m = p.number("--step", 0.01, 1000, o.step_m);
-  o.sun_step_m = p.number("--sun-step", 0.01, 1000, o.sun_step_m);
-  if (o.mode == CloudImageMode::Single && (p.has("--spp") || p.has("--seed")))
-    throw UsageError("--spp and --seed apply to --mode full (single is a deterministic quadrature, see --step)");
-  if (o.mode == CloudImageMode::Full && p.has("--sun-step"))
-    throw UsageError("--sun-step applies to --mode single (full ratio-tracks its shadow rays)");
+  o.mode = full ? CloudImageMode::Full : CloudImageMode::Single;
+  o.spp = static_cast<int>(p.integer("--spp", 64));
+  o.seed = static_cast<std::uint64_t>(p.integer("--seed", 1));
+  o.threads = static_cast<int>(p.integer("--threads", 0));
+  o.step_m = p.number("--step", o.step_m);
+  o.sun_step_m = p.number("--sun-step", o.sun_step_m);
   o.progress = !p.has("--quiet");
   if (o.mode == CloudImageMode::Single && scene.clouds.ambient && o.progress)
     std::fprintf(stderr, "sky-ref image: mode single ignores clouds.ambient (sun single scattering only)\n");
@@ -87,7 +80,7 @@ int runImageCommand(int argc, char** argv) {
   try {
     img = renderSceneClouds(scene, o);
   } catch (const std::invalid_argument& e) {
-    throw UsageError("--scene " + p.text("--scene") + ": " + e.what());
+    throw UsageError("--scene " + p.text("--scene") + ": " + e.what());  // the scene against its atmosphere
   }
   const double pixels = static_cast<double>(img.width) * img.height;
   writeCloudImageExr(p.text("--out"), img,

@@ -10,7 +10,7 @@
 namespace sky::ref::tools {
 
 int runIrradianceCommand(int argc, char** argv) {
-  ArgParser p("irradiance",
+  ArgParser p("sky-ref irradiance",
               "[--preset NAME | --atmosphere FILE] --altitude M --sun-zenith DEG [--wavelengths LIST] "
               "[--orders N|all] [--out FILE]",
               "Irradiance on a horizontal plane in W m^-2 nm^-1: direct = the sun disc through the\n"
@@ -19,16 +19,17 @@ int runIrradianceCommand(int argc, char** argv) {
               "the upper hemisphere (16 x 24 Gauss-Legendre directions). Prints CSV\n"
               "wavelength_nm,direct,diffuse.");
   addAtmosphereFlags(p);
-  p.option("--altitude", "M", "altitude above the ground in m, [0, 1e9]", "0");
-  p.option("--sun-zenith", "DEG", "sun zenith angle in degrees, [0, 180]");
-  p.option("--method", "orders", "estimator (the path tracer has no irradiance mode)", "orders");
+  p.addNumber("--altitude", "M", {0, 1e9}, "altitude above the ground in m, [0, 1e9]", "0");
+  p.addNumber("--sun-zenith", "DEG", {0, 180}, "sun zenith angle in degrees, [0, 180]");
+  p.addChoice("--method", {"orders"}, "estimator (the path tracer has no irradiance mode)", "orders");
   addOrdersFlags(p);
-  p.option("--out", "FILE", "write the CSV to FILE (through a temporary file renamed into place)", "stdout");
+  p.addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
+              true);
   if (!p.parse(argc, argv)) return 0;
+  p.checkOutputs();
   if (!p.has("--sun-zenith")) throw UsageError("--sun-zenith is required (degrees, [0, 180])");
-  const double h = p.number("--altitude", 0, 1e9, 0);
-  const double sz = p.number("--sun-zenith", 0, 180, 0);
-  p.choice("--method", {"orders"}, "orders");
+  const double h = p.number("--altitude", 0);
+  const double sz = p.number("--sun-zenith", 0);
   const Atmosphere atm = atmosphereFromFlags(p);
   const ScatteringOrdersSolver solver(atm, ordersFromFlags(p));
   const SkyIrradiance e = solver.irradiance(h, degrees(sz));
@@ -37,7 +38,7 @@ int runIrradianceCommand(int argc, char** argv) {
   csv << "wavelength_nm,direct,diffuse\n";
   for (size_t w = 0; w < e.direct.size(); ++w)
     csv << atm.wavelengths_nm[w] << "," << e.direct[w] << "," << e.diffuse[w] << "\n";
-  writeOutput(p.text("--out"), csv.str());
+  writeOutput("--out", p.text("--out"), csv.str());
   return 0;
 }
 

@@ -2,6 +2,7 @@
 // of shaders/atmosphere/lut_mapping.glsl, compiled in C++ through reference/lut_mapping.h) into a
 // float EXR, one channel per wavelength; `sky-ref lut all` bakes every LUT of an atmosphere into a
 // directory, sharing one orders-solver precomputation.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,15 +67,8 @@ struct Job {
 
   void bake(const std::string& name, const std::string& path) {
     LutSize size = defaultSize(name);
-    size.width = static_cast<int>(p.integer("--width", 1, 8192, size.width));
-    size.height = static_cast<int>(p.integer("--height", 1, 8192, size.height));
-    // Flags are checked before the solver's precompute (a minute), which is not part of the bake time.
-    if (name == "multiple_scattering" && size.width != size.height)
-      throw UsageError("--width and --height must be equal for multiple_scattering (a square LUT)");
-    if (name == "sky_view" && !(p.number("--altitude", 0, 1e9, 100.0) < atm.top_radius_m - atm.bottom_radius_m))
-      throw UsageError("--altitude: the sky-view LUT needs a camera inside the atmosphere, [0, " +
-                       fmt(atm.top_radius_m - atm.bottom_radius_m) + ") m");
-    p.number("--sun-zenith", 0, 180, 60.0);
+    size.width = static_cast<int>(p.integer("--width", size.width));
+    size.height = static_cast<int>(p.integer("--height", size.height));
     if (name != "transmittance") orders();
     const auto t0 = std::chrono::steady_clock::now();
     LutAttributes attr = {{"lut", name}, {"atmosphere", atm.name}};
@@ -86,8 +80,8 @@ struct Job {
       attr.push_back({"units", "1 (transmittance to the top)"});
     } else if (name == "multiple_scattering") {
       ShQuadrature q;
-      q.cosines_per_side = static_cast<int>(p.integer("--cosines", 1, 256, q.cosines_per_side));
-      q.azimuths = static_cast<int>(p.integer("--azimuths", 1, 512, q.azimuths));
+      q.cosines_per_side = static_cast<int>(p.integer("--cosines", q.cosines_per_side));
+      q.azimuths = static_cast<int>(p.integer("--azimuths", q.azimuths));
       img = bakeMultipleScatteringLut(orders(), size.width, q);
       channels = multipleScatteringChannelNames(atm.wavelengths_nm);
       attr.push_back({"mapping", "multipleScatteringHMuSFromUv; channels Ylm.<wavelength>: shBasis k = 0..9"});
@@ -99,8 +93,8 @@ struct Job {
       attr.push_back({"mapping", "irradianceHMuSFromUv"});
       attr.push_back({"units", "W m^-2 nm^-1 (sky only, horizontal plane)"});
     } else {
-      const double alt = p.number("--altitude", 0, 1e9, 100.0);
-      const double sz = p.number("--sun-zenith", 0, 180, 60.0);
+      const double alt = p.number("--altitude", 100.0);
+      const double sz = p.number("--sun-zenith", 60.0);
       img = bakeSkyViewLut(orders(), size.width, size.height, alt, degrees(sz));
       attr.push_back({"mapping", "skyViewZenithAzimuthFromUv"});
       attr.push_back({"units", "W m^-2 sr^-1 nm^-1 (in-scattering only: no sun disc, no ground)"});
@@ -120,8 +114,8 @@ struct Job {
   }
 };
 
-ArgParser makeParser() {
-  ArgParser p("lut",
+std::unique_ptr<ArgParser> makeParser() {
+  auto p = std::make_unique<ArgParser>("sky-ref lut",
               "NAME [--preset NAME | --atmosphere FILE] [--wavelengths LIST] [--width W --height H]\n"
               "       [--altitude M --sun-zenith DEG (sky_view)] [--cosines N --azimuths N (multiple_scattering)]\n"
               "       [--orders N|all] [--threads N] [--quiet] --out FILE.exr\n"
@@ -140,26 +134,28 @@ ArgParser makeParser() {
               "  all                  every LUT above at its default size into --out-dir, as\n"
               "                       DIR/<NAME>_lut.exr, sharing one orders precomputation\n"
               "All but transmittance use the converged successive-orders solver (--orders all).");
-  addAtmosphereFlags(p);
-  p.option("--width", "W", "LUT width in texels, [1, 8192]", "the engine's default for NAME");
-  p.option("--height", "H", "LUT height in texels, [1, 8192]", "the engine's default for NAME");
-  p.option("--altitude", "M", "sky_view: camera altitude in m, inside the atmosphere", "100");
-  p.option("--sun-zenith", "DEG", "sky_view: sun zenith angle in degrees, [0, 180]", "60");
-  p.option("--cosines", "N", "multiple_scattering: Gauss-Legendre cosines per side of the horizon, [1, 256]", "12");
-  p.option("--azimuths", "N", "multiple_scattering: Gauss-Legendre azimuths on [0, pi], [1, 512]", "16");
-  addOrdersFlags(p);
-  p.option("--out", "FILE.exr", "output file (written to a temporary name, then renamed)");
-  p.option("--out-dir", "DIR", "all: output directory (created if missing)");
+  addAtmosphereFlags(*p);
+  p->addInteger("--width", "W", 1, 8192, "LUT width in texels, [1, 8192]", "the engine's default for NAME");
+  p->addInteger("--height", "H", 1, 8192, "LUT height in texels, [1, 8192]", "the engine's default for NAME");
+  p->addNumber("--altitude", "M", {0, 1e9}, "sky_view: camera altitude in m, inside the atmosphere", "100");
+  p->addNumber("--sun-zenith", "DEG", {0, 180}, "sky_view: sun zenith angle in degrees, [0, 180]", "60");
+  p->addInteger("--cosines", "N", 1, 256, "multiple_scattering: Gauss-Legendre cosines per side of the horizon, [1, 256]",
+                "12");
+  p->addInteger("--azimuths", "N", 1, 512, "multiple_scattering: Gauss-Legendre azimuths on [0, pi], [1, 512]", "16");
+  addOrdersFlags(*p);
+  p->addOutput("--out", "FILE.exr", {".exr"}, "output file (written to a temporary name, then renamed)");
+  p->addText("--out-dir", "DIR", "all: output directory (created if missing)");
   return p;
 }
 
 }  // namespace
 
 int runLutCommand(int argc, char** argv) {
-  ArgParser p = makeParser();
+  const std::unique_ptr<ArgParser> parser = makeParser();
+  ArgParser& p = *parser;
   // NAME is the first word after `lut`; flags follow it.
   std::string name;
-  if (argc >= 2 && std::string(argv[1]).rfind("--", 0) != 0) {
+  if (argc >= 2 && std::string(argv[1]).rfind("-", 0) != 0) {
     name = argv[1];
     --argc;
     ++argv;
@@ -171,22 +167,50 @@ int runLutCommand(int argc, char** argv) {
   for (const std::string& n : kNames) known = known || n == name;
   if (!known)
     throw UsageError("unknown LUT '" + name + "' (allowed: transmittance|multiple_scattering|irradiance|sky_view|all)");
-  Job job{p, atmosphereFromFlags(p), nullptr, p.has("--quiet")};
+  // Every flag is checked before the solver's precompute (up to a minute): the values by parse(),
+  // their combinations and the outputs here.
+  std::vector<std::pair<std::string, std::string>> outputs;
+  std::filesystem::path dir;
   if (!all) {
     if (!p.has("--out")) throw UsageError("--out FILE.exr is required");
     if (p.has("--out-dir")) throw UsageError("--out-dir is for `lut all`; give --out FILE.exr");
-    const std::string out = p.text("--out");
-    if (std::filesystem::path(out).extension() != ".exr") throw UsageError("--out must end in .exr, got '" + out + "'");
-    job.bake(name, out);
+  } else {
+    if (!p.has("--out-dir")) throw UsageError("--out-dir DIR is required for `lut all`");
+    if (p.has("--out") || p.has("--width") || p.has("--height"))
+      throw UsageError("`lut all` bakes every LUT at its default size into --out-dir: no --out, --width, --height");
+  }
+  const std::vector<std::string> names = all ? kNames : std::vector<std::string>{name};
+  for (const std::string& n : names) {
+    const LutSize size{static_cast<int>(p.integer("--width", defaultSize(n).width)),
+                       static_cast<int>(p.integer("--height", defaultSize(n).height))};
+    if (n == "multiple_scattering" && size.width != size.height)
+      throw UsageError("--width and --height must be equal for multiple_scattering (a square LUT; got " +
+                       std::to_string(size.width) + " x " + std::to_string(size.height) + ")");
+  }
+  for (const char* f : {"--cosines", "--azimuths"}) {
+    if (p.has(f) && !all && name != "multiple_scattering") throw UsageError(std::string(f) + " applies to multiple_scattering");
+  }
+  for (const char* f : {"--altitude", "--sun-zenith"}) {
+    if (p.has(f) && !all && name != "sky_view") throw UsageError(std::string(f) + " applies to sky_view");
+  }
+  Job job{p, atmosphereFromFlags(p), nullptr, p.has("--quiet")};
+  const double thickness = job.atm.top_radius_m - job.atm.bottom_radius_m;
+  if (std::find(names.begin(), names.end(), "sky_view") != names.end() && !(p.number("--altitude", 100.0) < thickness))
+    throw UsageError("--altitude must be in [0, " + fmt(thickness) +
+                     ") m: the sky-view LUT needs a camera inside the atmosphere (got " + fmt(p.number("--altitude", 100.0)) +
+                     ")");
+  if (all) {
+    dir = p.text("--out-dir");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw UsageError("--out-dir " + dir.string() + ": cannot create the directory (" + ec.message() + ")");
+    for (const std::string& n : kNames) outputs.emplace_back("--out-dir", (dir / (n + "_lut.exr")).string());
+  }
+  p.checkOutputs(outputs);
+  if (!all) {
+    job.bake(name, p.text("--out"));
     return 0;
   }
-  if (!p.has("--out-dir")) throw UsageError("--out-dir DIR is required for `lut all`");
-  if (p.has("--out") || p.has("--width") || p.has("--height"))
-    throw UsageError("`lut all` bakes every LUT at its default size into --out-dir: no --out, --width, --height");
-  const std::filesystem::path dir(p.text("--out-dir"));
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw UsageError("--out-dir: cannot create '" + dir.string() + "' (" + ec.message() + ")");
   const auto t0 = std::chrono::steady_clock::now();
   for (const std::string& n : kNames) job.bake(n, (dir / (n + "_lut.exr")).string());
   if (!job.quiet) std::fprintf(stderr, "sky-ref lut all: %.1f s in total\n", secondsSince(t0));

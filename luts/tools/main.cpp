@@ -2,7 +2,6 @@
 // line here and one file implementing it.
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <iostream>
 #include <string>
 
@@ -57,18 +56,8 @@ int main(int argc, char** argv) {
       std::cerr << "sky-ref: subcommand '" << s.name << "' is announced but not available yet\n";
       return 2;
     }
-    try {
-      return s.run(argc - 1, argv + 1);
-    } catch (const sky::ref::tools::UsageError& e) {
-      std::cerr << "sky-ref " << s.name << ": " << e.what() << "\n";
-      return 2;
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "sky-ref " << s.name << ": " << e.what() << "\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "sky-ref " << s.name << ": error: " << e.what() << "\n";
-      return 1;
-    }
+    // Exit 2 for bad input (std::invalid_argument: flags, files, fields, paths), 1 otherwise.
+    return sky::cli::runTool(std::string("sky-ref ") + s.name, s.run, argc - 1, argv + 1);
   }
   std::cerr << "sky-ref: unknown subcommand '" << argv[1] << "' (allowed:";
   for (const auto& s : kSubcommands) std::cerr << " " << s.name;

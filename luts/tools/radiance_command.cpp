@@ -2,7 +2,6 @@
 // queries from a CSV file reusing one precomputation.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include "common_flags.h"
 #include "reference/path_tracer.h"
 #include "reference/scattering_orders.h"
+#include "sky/model/json_text.h"
 
 namespace sky::ref::tools {
 
@@ -22,23 +22,11 @@ struct Query {
   double altitude, sun_zenith_deg, view_zenith_deg, view_azimuth_deg;
 };
 
-void checkQuery(const Query& q, const std::string& where) {
-  auto check = [&](double v, double lo, double hi, const char* name) {
-    if (!(v >= lo && v <= hi)) {
-      std::ostringstream m;
-      m << where << name << " must be in [" << lo << ", " << hi << "], got " << v;
-      throw UsageError(m.str());
-    }
-  };
-  check(q.altitude, 0, 1e9, "altitude (m)");
-  check(q.sun_zenith_deg, 0, 180, "sun_zenith (deg)");
-  check(q.view_zenith_deg, 0, 180, "view_zenith (deg)");
-  check(q.view_azimuth_deg, -360, 360, "view_azimuth (deg)");
-}
+// The ranges of the query columns, as the flags': altitude, sun_zenith, view_zenith, view_azimuth.
+const sky::cli::Bounds kQueryBounds[4] = {{0, 1e9}, {0, 180}, {0, 180}, {-360, 360}};
 
 std::vector<Query> readQueries(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("--queries: cannot open '" + path + "'");
+  std::istringstream in(model::readInputFile("--queries", path));
   std::string line;
   std::vector<Query> out;
   std::vector<std::string> header;
@@ -66,10 +54,10 @@ std::vector<Query> readQueries(const std::string& path) {
     const std::string where = "--queries " + path + " line " + std::to_string(line_no) + ": ";
     if (cells.size() != header.size()) throw UsageError(where + "wrong number of columns");
     double v[4];
-    for (int k = 0; k < 4; ++k) v[k] = parseNumber(where + names[k], cells[static_cast<size_t>(col[k])]);
-    Query q{v[0], v[1], v[2], v[3]};
-    checkQuery(q, where);
-    out.push_back(q);
+    for (int k = 0; k < 4; ++k) {
+      v[k] = sky::cli::parseNumberText(where + names[k], cells[static_cast<size_t>(col[k])], kQueryBounds[k]);
+    }
+    out.push_back({v[0], v[1], v[2], v[3]});
   }
   if (out.empty()) throw UsageError("--queries: '" + path + "' has no query rows");
   return out;
@@ -78,7 +66,7 @@ std::vector<Query> readQueries(const std::string& path) {
 }  // namespace
 
 int runRadianceCommand(int argc, char** argv) {
-  ArgParser p("radiance",
+  ArgParser p("sky-ref radiance",
               "[--preset NAME | --atmosphere FILE] --altitude M --sun-zenith DEG --view-zenith DEG "
               "--view-azimuth DEG [--wavelengths LIST] [--orders N|all] [--method orders|pathtrace] "
               "[--samples N] [--seed S] [--queries FILE.csv] [--out FILE]",
@@ -91,18 +79,22 @@ int runRadianceCommand(int argc, char** argv) {
               "the standard error of the mean. Angles: the camera's frame, +Z up; view-azimuth is\n"
               "measured from the sun's azimuth (0 = towards the sun).");
   addAtmosphereFlags(p);
-  p.option("--altitude", "M", "camera altitude above the ground in m, [0, 1e9] (may be above the top)", "0");
-  p.option("--sun-zenith", "DEG", "sun zenith angle in degrees, [0, 180]");
-  p.option("--view-zenith", "DEG", "view zenith angle in degrees, [0, 180]");
-  p.option("--view-azimuth", "DEG", "view azimuth from the sun's azimuth in degrees, [-360, 360]", "0");
-  p.option("--queries", "FILE.csv", "many queries: CSV with columns altitude,sun_zenith,view_zenith,view_azimuth");
-  p.option("--method", "orders|pathtrace", "estimator", "orders");
-  p.option("--samples", "N", "pathtrace: maximum samples per wavelength, [1, 1e12]", "100000");
-  p.option("--seed", "S", "pathtrace: random seed, [0, 9e15]", "1");
-  p.option("--target-error", "E", "pathtrace: stop once every relative standard error < E, [0, 1]", "0 (off)");
+  p.addNumber("--altitude", "M", kQueryBounds[0], "camera altitude above the ground in m, [0, 1e9] (may be above the top)",
+              "0");
+  p.addNumber("--sun-zenith", "DEG", kQueryBounds[1], "sun zenith angle in degrees, [0, 180]");
+  p.addNumber("--view-zenith", "DEG", kQueryBounds[2], "view zenith angle in degrees, [0, 180]");
+  p.addNumber("--view-azimuth", "DEG", kQueryBounds[3], "view azimuth from the sun's azimuth in degrees, [-360, 360]",
+              "0");
+  p.addText("--queries", "FILE.csv", "many queries: CSV with columns altitude,sun_zenith,view_zenith,view_azimuth");
+  p.addChoice("--method", {"orders", "pathtrace"}, "estimator", "orders");
+  p.addInteger("--samples", "N", 1, 1000000000000LL, "pathtrace: maximum samples per wavelength, [1, 1e12]", "100000");
+  p.addInteger("--seed", "S", 0, 9000000000000000LL, "pathtrace: random seed, [0, 9e15]", "1");
+  p.addNumber("--target-error", "E", {0, 1}, "pathtrace: stop once every relative standard error < E, [0, 1]", "0 (off)");
   addOrdersFlags(p);
-  p.option("--out", "FILE", "write the CSV to FILE (through a temporary file renamed into place)", "stdout");
+  p.addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
+              true);
   if (!p.parse(argc, argv)) return 0;
+  p.checkOutputs();
 
   std::vector<Query> queries;
   const bool batch = p.has("--queries");
@@ -113,17 +105,17 @@ int runRadianceCommand(int argc, char** argv) {
   } else {
     if (!p.has("--sun-zenith")) throw UsageError("--sun-zenith is required (degrees, [0, 180])");
     if (!p.has("--view-zenith")) throw UsageError("--view-zenith is required (degrees, [0, 180])");
-    queries.push_back({p.number("--altitude", 0, 1e9, 0), p.number("--sun-zenith", 0, 180, 0),
-                       p.number("--view-zenith", 0, 180, 0), p.number("--view-azimuth", -360, 360, 0)});
+    queries.push_back({p.number("--altitude", 0), p.number("--sun-zenith", 0), p.number("--view-zenith", 0),
+                       p.number("--view-azimuth", 0)});
   }
-  const std::string method = p.choice("--method", {"orders", "pathtrace"}, "orders");
+  const std::string method = p.text("--method", "orders");
   const Atmosphere atm = atmosphereFromFlags(p);
   const OrdersOptions oo = ordersFromFlags(p);
 
   PathTraceOptions po;
-  po.samples = p.integer("--samples", 1, 1000000000000L, 100000);
-  po.seed = static_cast<unsigned long long>(p.integer("--seed", 0, 9000000000000000L, 1));
-  po.target_rel_error = p.number("--target-error", 0, 1, 0);
+  po.samples = p.integer("--samples", 100000);
+  po.seed = static_cast<unsigned long long>(p.integer("--seed", 1));
+  po.target_rel_error = p.number("--target-error", 0);
   po.max_orders = oo.max_orders;
   po.threads = oo.threads;
   po.progress = oo.progress;
@@ -168,7 +160,7 @@ int runRadianceCommand(int argc, char** argv) {
                  "estimated convergence residual %.3g (relative); precompute %.1f s\n",
                  r.orders, r.residual_estimate, r.precompute_seconds);
   }
-  writeOutput(p.text("--out"), csv.str());
+  writeOutput("--out", p.text("--out"), csv.str());
   return 0;
 }
 

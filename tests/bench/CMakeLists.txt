@@ -10,7 +10,7 @@ add_executable(sky-bench sky_bench.cpp cloud_bench.cpp bench_io.cpp)
 # engine/src for loadChannelAtmosphere: the reference must see the engine's channel atmosphere,
 # exactly as the accuracy test does, so the two share one cached reference.
 target_include_directories(sky-bench PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-target_link_libraries(sky-bench PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_cli_args sky_warnings)
+target_link_libraries(sky-bench PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_cli sky_warnings)
 target_compile_definitions(sky-bench PRIVATE
   SKY_BENCH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_atmosphere.gp"
   SKY_BENCH_CLOUD_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_clouds.gp"

@@ -5,12 +5,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "cli_args.h"
+#include "sky/model/output_file.h"
 
 namespace sky::bench {
 
@@ -36,13 +34,7 @@ std::string num(double v, int precision) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  sky::model::writeOutputFile("--out", path, text);
 }
 
 std::string fixed(double v, int decimals) {
@@ -52,8 +44,8 @@ std::string fixed(double v, int decimals) {
 }
 
 void writePlot(const std::string& csv, const std::string& png, const std::string& script) {
-  const std::string tmp = png + ".tmp" + std::to_string(::getpid()) + ".png";
-  const std::string vars = "csv='" + csv + "'; png='" + tmp + "'";
+  sky::model::OutputFile file("--plot", png);  // gnuplot writes the locked temporary, renamed once it exits 0
+  const std::string vars = "csv='" + csv + "'; png='" + file.tempPath() + "'";
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("--plot: fork failed");
   if (pid == 0) {
@@ -64,22 +56,9 @@ void writePlot(const std::string& csv, const std::string& png, const std::string
   }
   int status = 0;
   if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(tmp);
     throw std::runtime_error("--plot " + png + ": gnuplot failed");
   }
-  std::filesystem::rename(tmp, png);
+  file.commit();
 }
-
-void checkWritable(const std::string& flag, const std::string& path, const std::string& ext) {
-  const std::filesystem::path p(path);
-  if (p.extension() != ext) throw sky::cli::UsageError(flag + " " + path + ": must end in " + ext);
-  // gnuplot receives the paths inside single quotes.
-  if (path.find('\'') != std::string::npos) throw sky::cli::UsageError(flag + " " + path + ": must not contain a quote");
-  const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
-  if (!std::filesystem::is_directory(dir)) throw sky::cli::UsageError(flag + " " + path + ": directory does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw sky::cli::UsageError(flag + " " + path + ": directory is not writable");
-  if (std::filesystem::is_directory(p)) throw sky::cli::UsageError(flag + " " + path + ": is a directory");
-}
-
 
 }  // namespace sky::bench

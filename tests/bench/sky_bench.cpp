@@ -35,7 +35,7 @@
 #include "atmosphere/atmosphere_params.h"
 #include "bench_io.h"
 #include "cloud_bench.h"
-#include "cli_args.h"
+#include "cli_flags.h"
 #include "reference_queries.h"
 #include "sky/context.h"
 #include "sky/frame_plan.h"
@@ -45,21 +45,10 @@
 namespace {
 
 using namespace sky::bench;
-using sky::cli::FlagSpec;
 using sky::cli::UsageError;
 
-const std::vector<FlagSpec> kFlags = {
-    {"--help", false, false, "print this help"},
-    {"--backend", true, false, "egl|osmesa (default egl: EGL surfaceless, device platform as fallback)"},
-    {"--out", true, false, "CSV file to write (default docs/bench/atmosphere.csv in the source tree)"},
-    {"--plot", true, false, "PNG plot to write: error p95 against frame time (default: --out with .png)"},
-    {"--frames", true, false, "timed frames per row; medians are reported [1, 1000] (default 5, --quick 2)"},
-    {"--quick", false, false, "4 rows (BF 32x8, H def, D def, D low; --clouds: 3), 2 frames each"},
-    {"--clouds", false, false, "the cloud knobs instead (default --out docs/bench/clouds.csv)"},
-};
-
-const char* kUsage =
-    "usage: sky-bench [--backend egl|osmesa] [--clouds] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]\n"
+const char* kUsage = "[--backend egl|osmesa] [--clouds] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]";
+const char* kDescription =
     "Measures, for each atmosphere quality knob, the per-pass wall time at 640x360 and the error\n"
     "against the all-orders CPU reference; writes CSV and a PNG plot, prints a Markdown table.\n"
     "--clouds: the same for the cloud knobs (tests/bench/cloud_bench.h).";
@@ -468,22 +457,28 @@ void printHeadlines(const std::vector<Result>& results) {
 }
 
 int run(int argc, char** argv) {
-  const sky::cli::Args args(argc, argv, kFlags);
-  if (args.has("--help")) {
-    std::cout << sky::cli::helpText(kUsage, kFlags);
-    return 0;
-  }
-  sky::Backend backend = sky::Backend::Egl;
-  // parseBackend's std::invalid_argument names the flag; runTool turns it into exit status 2.
-  if (args.has("--backend")) backend = sky::parseBackend(args.str("--backend"));
+  sky::cli::Flags args("sky-bench", kUsage, kDescription);
+  args.addChoice("--backend", {"egl", "osmesa"}, "EGL surfaceless (device platform as fallback) or OSMesa", "egl");
+  args.addOutput("--out", "FILE.csv", {".csv"}, "CSV file to write", false);
+  args.addOutput("--plot", "FILE.png", {".png"}, "PNG plot to write: error p95 against frame time", false);
+  args.addInteger("--frames", "N", 1, 1000, "timed frames per row; medians are reported [1, 1000]", "5, --quick 2");
+  args.addToggle("--quick", "4 rows (BF 32x8, H def, D def, D low; --clouds: 3), 2 frames each");
+  args.addToggle("--clouds", "the cloud knobs instead (default --out docs/bench/clouds.csv)");
+  if (!args.parse(argc, argv)) return 0;
+  const sky::Backend backend = sky::parseBackend(args.text("--backend", "egl"));
   const bool quick = args.has("--quick");
   const bool clouds = args.has("--clouds");
-  const std::string out = args.has("--out") ? args.str("--out") : clouds ? SKY_BENCH_CLOUD_OUT : SKY_BENCH_DEFAULT_OUT;
-  const std::string plot =
-      args.has("--plot") ? args.str("--plot") : std::filesystem::path(out).replace_extension(".png").string();
-  checkWritable("--out", out, ".csv");
-  checkWritable("--plot", plot, ".png");
-  const int frames = args.has("--frames") ? args.integer("--frames", 1, 1000) : quick ? 2 : 5;
+  const std::string out = args.text("--out", clouds ? SKY_BENCH_CLOUD_OUT : SKY_BENCH_DEFAULT_OUT);
+  const std::string plot = args.text("--plot", std::filesystem::path(out).replace_extension(".png").string());
+  // gnuplot receives the paths inside single quotes.
+  for (const std::string& p : {out, plot}) {
+    if (p.find('\'') != std::string::npos) throw UsageError(p + ": must not contain a quote");
+  }
+  std::vector<std::pair<std::string, std::string>> defaults;  // the outputs not named by a flag
+  if (!args.has("--out")) defaults.emplace_back("--out (default)", out);
+  if (!args.has("--plot")) defaults.emplace_back("--plot (default)", plot);
+  args.checkOutputs(defaults);
+  const int frames = static_cast<int>(args.integer("--frames", quick ? 2 : 5));
 
   auto context = sky::createOffscreenContext(backend);
   const sky::ContextInfo& info = context->info();

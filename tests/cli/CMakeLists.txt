@@ -1,26 +1,12 @@
-# sky-render command-line behaviour: bad input exits non-zero with a message naming the flag.
-set(SR $<TARGET_FILE:sky-render>)
-function(sky_render_fails name regex)
-  add_test(NAME "cli.${name}" COMMAND ${SR} ${ARGN})
-  # The message must name what was wrong; the exit status is checked by the wrapper below.
-  set_tests_properties("cli.${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS "cli")
-endfunction()
-sky_render_fails(unknown_flag "unknown argument '--bogus'" --bogus 1)
-sky_render_fails(width_range "--width must be in \\[1, 8192\\]" --width 0 --out x.exr)
-sky_render_fails(width_not_number "--width must be an integer" --width abc --out x.exr)
-sky_render_fails(sun_zenith_range "--sun-zenith must be in \\[0, 180\\]" --sun-zenith 200 --out x.exr)
-sky_render_fails(fov_nan "--fov must be a number" --fov nan --out x.exr)
-sky_render_fails(bad_backend "--backend must be one of egl\\|osmesa" --backend vulkan --out x.exr)
-sky_render_fails(bad_projection "--projection must be perspective\\|equirect" --projection fisheye --out x.exr)
-sky_render_fails(bad_extension "must end in .exr or .png" --out x.jpg)
-sky_render_fails(unwritable_dir "directory does not exist" --out /nonexistent-dir/x.exr)
-sky_render_fails(missing_value "--out needs a value" --out)
-sky_render_fails(unknown_preset "preset" --preset venus --out x.exr)
-sky_render_fails(nothing_to_write "nothing to write" --width 8)
-
-# Exit status of the same cases: non-zero (2 for usage errors).
-add_test(NAME cli.exit_status COMMAND ${CMAKE_COMMAND} -DSR=${SR} -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
-set_tests_properties(cli.exit_status PROPERTIES LABELS "cli")
+# The exit-status contract of every tool (README "Exit status"): each bad-input case exits 2
+# with one line naming the flag or the file and field, writes nothing; successes exit 0.
+add_executable(sky_cli_contract_tests exit_contract_test.cpp)
+target_link_libraries(sky_cli_contract_tests PRIVATE sky::engine sky_warnings GTest::gtest_main)
+target_compile_definitions(sky_cli_contract_tests PRIVATE SKY_RENDER_EXE_PATH="$<TARGET_FILE:sky-render>"
+  SKY_REF_EXE_PATH="$<TARGET_FILE:sky-ref>" SKY_DEMO_EXE_PATH="$<TARGET_FILE:sky-demo>"
+  SKY_BENCH_EXE_PATH="$<TARGET_FILE:sky-bench>" SKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sky_cli_contract_tests sky-render sky-ref sky-demo sky-bench)
+gtest_discover_tests(sky_cli_contract_tests PROPERTIES LABELS "fast;cli" DISCOVERY_TIMEOUT 60)
 
 add_executable(sky_cli_tests cli_render_test.cpp)
 target_link_libraries(sky_cli_tests PRIVATE sky::engine sky_warnings GTest::gtest_main)

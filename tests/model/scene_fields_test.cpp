@@ -20,11 +20,18 @@ std::string writeScene(const std::string& json) {
   return path.string();
 }
 
+// The message without its "<file>: " prefix, which every message of a scene file has.
+std::string withoutPrefix(const std::string& what, const std::string& prefix) {
+  EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
+  return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+}
+
 std::string errorOf(const std::string& json) {
+  const std::string path = writeScene(json);
   try {
-    loadSceneFile(writeScene(json));
+    loadSceneFile(path);
   } catch (const std::invalid_argument& e) {
-    return e.what();
+    return withoutPrefix(e.what(), path + ": ");
   }
   return "";
 }
@@ -72,7 +79,7 @@ std::string textErrorOf(const std::string& json) {
   try {
     sceneFromJson(json, "scene.json");
   } catch (const std::invalid_argument& e) {
-    return e.what();
+    return withoutPrefix(e.what(), "scene.json: ");
   }
   return "";
 }
@@ -107,7 +114,7 @@ TEST(SceneFields, TypesAndShapesAreChecked) {
 
 TEST(SceneFields, SyntaxErrorsNameTheFileAndPositionWithoutLibraryText) {
   const std::string e = textErrorOf("{\"width\": 8,\n \"height\": }");
-  EXPECT_EQ(e.rfind("scene.json: parse error at line 2, column 12", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("height: line 2, column 12: syntax error", 0), 0u) << e;
   EXPECT_EQ(e.find("json.exception"), std::string::npos) << e;
 }
 

@@ -15,8 +15,10 @@ struct Image {
 };
 
 // Writes .exr as 32-bit float (linear, as given) or .png as 8-bit (values in [0,1], already
-// display-encoded). The file appears complete or not at all: written to a temporary name in the
-// same directory, then renamed. Throws std::runtime_error naming the path on failure.
+// display-encoded). The file appears complete or not at all, and only a regular file is replaced
+// (sky/model/output_file.h: a locked temporary in the same directory, renamed). A path that
+// cannot be written (a directory, device, symlink, read-only file, missing directory, a full
+// disk) throws std::invalid_argument naming the path; an inconsistent image std::runtime_error.
 void writeImageFile(const std::string& path, const Image& image);
 Image readImageFile(const std::string& path);  // float pixels, any format OpenImageIO reads
 

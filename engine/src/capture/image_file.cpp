@@ -1,12 +1,14 @@
 #include "sky/image.h"
 
-#include <unistd.h>
-
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include <OpenImageIO/imageio.h>
+
+#include "sky/model/output_file.h"
 
 namespace sky {
 namespace {
@@ -22,39 +24,33 @@ std::string extensionOf(const std::string& path) {
 void writeImageFile(const std::string& path, const Image& image) {
   const std::string ext = extensionOf(path);
   if (ext != ".exr" && ext != ".png") {
-    throw std::runtime_error(path + ": output must end in .exr or .png");
+    throw std::invalid_argument(path + ": output must end in .exr or .png");
   }
   if (image.width <= 0 || image.height <= 0 || image.channels <= 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
     throw std::runtime_error(path + ": image has inconsistent size");
   }
-  // Temporary beside the target so the rename is atomic on one file system; the extension stays
-  // last so OpenImageIO picks the format from it.
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + target.filename().string());
-  auto out = OIIO::ImageOutput::create(tmp.string());
+  // A locked temporary beside the target (sky/model/output_file.h), renamed into place; its name
+  // ends in the target's extension, from which OpenImageIO picks the format.
+  model::OutputFile file("", path);
+  auto out = OIIO::ImageOutput::create(file.tempPath());
   if (!out) throw std::runtime_error(path + ": no writer for this format");
   const bool is_exr = ext == ".exr";
   OIIO::ImageSpec spec(image.width, image.height, image.channels,
                        is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   if (is_exr) spec.attribute("compression", "zip");
-  if (!out->open(tmp.string(), spec)) {
-    throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
+  errno = 0;
+  if (!out->open(file.tempPath(), spec)) {
+    (void)out->geterror();  // OpenImageIO's text stays out of the message
+    throw std::invalid_argument(path + ": cannot open for writing (" + std::strerror(errno ? errno : EIO) + ")");
   }
   // For PNG OpenImageIO converts float [0,1] to 8-bit with rounding.
   const bool ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) && out->close();
   if (!ok) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": write failed (" + out->geterror() + ")");
+    (void)out->geterror();
+    throw std::invalid_argument(path + ": write failed (" + std::strerror(errno ? errno : EIO) + ")");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename the finished file into place");
-  }
+  file.commit();
 }
 
 Image readImageFile(const std::string& path) {

@@ -1,15 +1,15 @@
 #include "sky/model/atmosphere_file.h"
 
-#include <algorithm>
+#include <cfloat>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "sky/model/resources.h"
 #include "sky/model/spectral_tables.h"
+
+#include "fields.h"
+#include "sky/model/json_text.h"
 
 namespace sky::model {
 
@@ -17,138 +17,223 @@ using nlohmann::json;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& field, const std::string& what) {
-  throw std::invalid_argument(field + " " + what);
+namespace fields = sky::model::fields;
+using fields::Range;
+
+[[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
+
+std::string num(double v) { return fields::numberText(v); }
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+Range R(const Bounds& b) { return {b.lo, b.hi}; }
+constexpr Range kAnyNumber{-DBL_MAX, DBL_MAX};
+
+// "[0, 1] m^-1", or "any finite number" for kAnyNumber.
+std::string rangeText(const Range& r, const char* unit) {
+  if (r.lo == kAnyNumber.lo && r.hi == kAnyNumber.hi) return "any finite number";
+  return r.text() + (unit[0] ? std::string(" ") + unit : std::string());
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
+// An object whose keys are all in `allowed` (a misspelt key is an error, as in scene files).
+const json& object(const json& j, const std::string& path, std::initializer_list<const char*> allowed) {
+  if (!j.is_object()) fail((path.empty() ? std::string("the atmosphere") : path) + " must be an object (got " + jsonValueText(j) + ")");
+  for (const auto& [k, v] : j.items()) {
+    (void)v;
+    bool known = false;
+    std::string list;
+    for (const char* a : allowed) {
+      known = known || k == a;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    if (!known) fail("unknown field " + join(path.empty() ? "atmosphere" : path, k) + " (allowed: " + list + ")");
+  }
+  return j;
 }
 
-double getNumber(const json& j, const std::string& key, const std::string& field) {
-  if (!j.contains(key)) fail(field + "." + key, "missing (a number is required)");
-  if (!j[key].is_number()) fail(field + "." + key, "must be a number");
-  return j[key].get<double>();
+// A required or optional number; any finite double unless `r` is given (the physical bounds are
+// checked on the resolved values by validateAtmosphere, so this only checks the JSON type).
+double number(const json& j, const std::string& key, const std::string& path, const Range& r = kAnyNumber,
+              const char* unit = "") {
+  const std::string p = join(path, key);
+  if (!j.contains(key)) fail(p + " is missing (a number in " + rangeText(r, unit) + ")");
+  const json& v = j[key];
+  if (!v.is_number()) fail(p + " must be a number in " + rangeText(r, unit) + " (got " + jsonValueText(v) + ")");
+  const double x = v.get<double>();
+  if (!r.contains(x)) fail(p + " must be in " + rangeText(r, unit) + " (got " + num(x) + ")");
+  return x;
 }
 
-std::vector<double> getNumbers(const json& j, const std::string& key, const std::string& field) {
-  if (!j.contains(key) || !j[key].is_array()) fail(field + "." + key, "missing (an array of numbers is required)");
+long long integer(const json& j, const std::string& key, const std::string& path, long long lo, long long hi) {
+  const std::string p = join(path, key);
+  if (!j.contains(key)) {
+    fail(p + " is missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "])");
+  }
+  return fields::readInteger(j[key], p, lo, hi);
+}
+
+std::string text(const json& j, const std::string& key, const std::string& path) {
+  const std::string p = join(path, key);
+  if (!j.contains(key)) fail(p + " is missing (a string)");
+  if (!j[key].is_string()) fail(p + " must be a string (got " + jsonValueText(j[key]) + ")");
+  return j[key].get<std::string>();
+}
+
+std::vector<double> numbers(const json& j, const std::string& key, const std::string& path, size_t max_size,
+                            const Range& r = kAnyNumber, const char* unit = "") {
+  const std::string p = join(path, key);
+  if (!j.contains(key) || !j[key].is_array() || j[key].empty() || j[key].size() > max_size) {
+    fail(p + " must be an array of 1 to " + std::to_string(max_size) + " numbers in " + rangeText(r, unit) + " (got " +
+         (j.contains(key) ? jsonValueText(j[key]) : std::string("nothing")) + ")");
+  }
   std::vector<double> out;
-  for (const auto& v : j[key]) {
-    if (!v.is_number()) fail(field + "." + key, "must contain only numbers");
-    out.push_back(v.get<double>());
+  for (size_t i = 0; i < j[key].size(); ++i) {
+    const json& v = j[key][i];
+    const std::string pi = p + "[" + std::to_string(i) + "]";
+    if (!v.is_number()) fail(pi + " must be a number in " + rangeText(r, unit) + " (got " + jsonValueText(v) + ")");
+    const double x = v.get<double>();
+    if (!r.contains(x)) fail(pi + " must be in " + rangeText(r, unit) + " (got " + num(x) + ")");
+    out.push_back(x);
   }
   return out;
 }
 
-// SPECTRUM (see the header) sampled at `wl`.
+void strictlyIncreasing(const std::vector<double>& v, const std::string& path) {
+  for (size_t i = 1; i < v.size(); ++i) {
+    if (!(v[i] > v[i - 1])) {
+      fail(path + " must be strictly increasing (got " + num(v[i - 1]) + " then " + num(v[i]) + " at [" +
+           std::to_string(i) + "])");
+    }
+  }
+}
+
+// SPECTRUM (see the header) sampled at `wl`. The values' physical bounds are checked by
+// validateAtmosphere on the result; here the shapes, types and the parameters' own domains.
 Spectrum parseSpectrum(const json& j, const std::vector<double>& wl, const std::string& field) {
   if (j.is_number()) return Spectrum(wl.size(), j.get<double>());
-  if (!j.is_object()) fail(field, "must be a number or an object with constant|power_law|table|values");
+  if (!j.is_object()) {
+    fail(field + " must be a number or an object with constant|power_law|table|values (got " + jsonValueText(j) + ")");
+  }
+  object(j, field, {"constant", "power_law", "table", "values", "scale"});
   int kinds = 0;
   for (const char* k : {"constant", "power_law", "table", "values"}) kinds += j.contains(k) ? 1 : 0;
-  if (kinds != 1) fail(field, "needs exactly one of constant, power_law, table, values");
+  if (kinds != 1) fail(field + " needs exactly one of constant, power_law, table, values (got " + std::to_string(kinds) + ")");
   Spectrum s;
   if (j.contains("constant")) {
-    s.assign(wl.size(), getNumber(j, "constant", field));
+    s.assign(wl.size(), number(j, "constant", field));
   } else if (j.contains("power_law")) {
-    const json& p = j["power_law"];
     const std::string f = field + ".power_law";
-    const double v = getNumber(p, "at_reference", f);
-    const double l0 = getNumber(p, "reference_nm", f);
-    const double e = getNumber(p, "exponent", f);
-    if (!(l0 > 0)) fail(f + ".reference_nm", "must be > 0, got " + num(l0));
+    const json& p = object(j["power_law"], f, {"at_reference", "reference_nm", "exponent"});
+    const double v = number(p, "at_reference", f);
+    const double l0 = number(p, "reference_nm", f, R(limits::kWavelengthNm), "nm");
+    const double e = number(p, "exponent", f, R(limits::kPowerLawExponent));
     // sigma(l) = v (l / l0)^e: Rayleigh e = -4, an Angstrom law e = -alpha.
     for (double l : wl) s.push_back(v * std::pow(l / l0, e));
   } else if (j.contains("table")) {
-    const json& t = j["table"];
     const std::string f = field + ".table";
-    if (!t.contains("name") || !t["name"].is_string()) fail(f + ".name", "missing (a table name)");
-    if (!t.contains("column") || !t["column"].is_string()) fail(f + ".column", "missing (a column name)");
+    const json& t = object(j["table"], f, {"name", "column", "hold_nm"});
+    const std::string name = text(t, "name", f), column = text(t, "column", f);
     double hold_lo = 0, hold_hi = 0;
     if (t.contains("hold_nm")) {
-      const auto h = getNumbers(t, "hold_nm", f);
-      if (h.size() != 2) fail(f + ".hold_nm", "must be [lo, hi]");
+      const auto h = numbers(t, "hold_nm", f, 2, R(limits::kWavelengthNm), "nm");
+      if (h.size() != 2 || !(h[0] < h[1])) fail(f + ".hold_nm must be [lo, hi] with lo < hi (got " + jsonValueText(t["hold_nm"]) + ")");
       hold_lo = h[0];
       hold_hi = h[1];
     }
-    const SampledSpectrum& table = tabulatedSpectrum(t["name"].get<std::string>(),
-                                                     t["column"].get<std::string>());
-    s = interpolateSpectrum(table, wl, field, hold_lo, hold_hi);
+    try {
+      s = interpolateSpectrum(tabulatedSpectrum(name, column), wl, field, hold_lo, hold_hi);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      fail(what.rfind(field, 0) == 0 ? what : f + ": " + what);
+    }
   } else {
-    const json& v = j["values"];
     const std::string f = field + ".values";
-    SampledSpectrum table{"inline", field, getNumbers(v, "wavelengths_nm", f), getNumbers(v, "values", f)};
-    if (table.wavelengths_nm.size() != table.values.size() || table.values.empty())
-      fail(f, "wavelengths_nm and values must have the same non-zero length");
-    for (size_t i = 1; i < table.wavelengths_nm.size(); ++i)
-      if (!(table.wavelengths_nm[i] > table.wavelengths_nm[i - 1]))
-        fail(f + ".wavelengths_nm", "must be strictly increasing");
+    const json& v = object(j["values"], f, {"wavelengths_nm", "values"});
+    SampledSpectrum table{"inline", field, numbers(v, "wavelengths_nm", f, limits::kMaxTableSamples, R(limits::kWavelengthNm), "nm"),
+                          numbers(v, "values", f, limits::kMaxTableSamples)};
+    if (table.wavelengths_nm.size() != table.values.size()) {
+      fail(f + ".values must have as many entries as " + f + ".wavelengths_nm (" +
+           std::to_string(table.wavelengths_nm.size()) + ", got " + std::to_string(table.values.size()) + ")");
+    }
+    strictlyIncreasing(table.wavelengths_nm, f + ".wavelengths_nm");
     s = interpolateSpectrum(table, wl, field);
   }
   if (j.contains("scale")) {
-    const double k = getNumber(j, "scale", field);
+    const double k = number(j, "scale", field);
     for (double& v : s) v *= k;
   }
   return s;
 }
 
 DensityProfile parseDensity(const json& j, const std::string& field) {
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    fail(field + ".type", "missing (allowed: exponential, constant, layers, grid)");
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) {
+    fail(field + ".type must be exponential|constant|layers|grid (got " +
+         (j.is_object() && j.contains("type") ? jsonValueText(j["type"]) : jsonValueText(j)) + ")");
+  }
   const std::string type = j["type"].get<std::string>();
   DensityProfile p;
   if (type == "exponential") {
+    object(j, field, {"type", "scale_height_m"});
     p.kind = DensityProfile::Kind::Exponential;
-    p.scale_height_m = getNumber(j, "scale_height_m", field);
+    p.scale_height_m = number(j, "scale_height_m", field, R(limits::kScaleHeightM), "m");
   } else if (type == "constant") {
+    object(j, field, {"type"});
     p.kind = DensityProfile::Kind::Constant;
   } else if (type == "layers") {
+    object(j, field, {"type", "altitude_m", "density"});
     p.kind = DensityProfile::Kind::Layers;
-    p.layer_altitude_m = getNumbers(j, "altitude_m", field);
-    p.layer_density = getNumbers(j, "density", field);
+    p.layer_altitude_m = numbers(j, "altitude_m", field, limits::kMaxLayers, R(limits::kLayerAltitudeM), "m");
+    p.layer_density = numbers(j, "density", field, limits::kMaxLayers, R(limits::kDensity));
   } else if (type == "grid") {
+    object(j, field, {"type", "nx", "ny", "nz", "lo_m", "hi_m", "values"});
     p.kind = DensityProfile::Kind::Grid;
     auto g = std::make_shared<DensityGrid>();
-    g->nx = static_cast<int>(getNumber(j, "nx", field));
-    g->ny = static_cast<int>(getNumber(j, "ny", field));
-    g->nz = static_cast<int>(getNumber(j, "nz", field));
-    const auto lo = getNumbers(j, "lo_m", field), hi = getNumbers(j, "hi_m", field);
-    if (lo.size() != 3) fail(field + ".lo_m", "must be [x, y, z]");
-    if (hi.size() != 3) fail(field + ".hi_m", "must be [x, y, z]");
+    g->nx = static_cast<int>(integer(j, "nx", field, 1, limits::kMaxGridSide));
+    g->ny = static_cast<int>(integer(j, "ny", field, 1, limits::kMaxGridSide));
+    g->nz = static_cast<int>(integer(j, "nz", field, 1, limits::kMaxGridSide));
+    const auto lo = numbers(j, "lo_m", field, 3, R(limits::kGridCornerM), "m");
+    const auto hi = numbers(j, "hi_m", field, 3, R(limits::kGridCornerM), "m");
+    if (lo.size() != 3) fail(field + ".lo_m must be [x, y, z] (got " + jsonValueText(j["lo_m"]) + ")");
+    if (hi.size() != 3) fail(field + ".hi_m must be [x, y, z] (got " + jsonValueText(j["hi_m"]) + ")");
     g->lo = {lo[0], lo[1], lo[2]};
     g->hi = {hi[0], hi[1], hi[2]};
-    g->values = getNumbers(j, "values", field);
+    const size_t n = static_cast<size_t>(g->nx) * static_cast<size_t>(g->ny) * static_cast<size_t>(g->nz);
+    if (!j["values"].is_array() || j["values"].size() != n) {
+      fail(field + ".values must be an array of nx*ny*nz = " + std::to_string(n) + " numbers (got " +
+           (j["values"].is_array() ? std::to_string(j["values"].size()) + " entries" : jsonValueText(j["values"])) + ")");
+    }
+    g->values = numbers(j, "values", field, n, R(limits::kDensity));
     p.grid = g;
   } else {
-    fail(field + ".type", "unknown '" + type + "' (allowed: exponential, constant, layers, grid)");
+    fail(field + ".type must be exponential|constant|layers|grid (got '" + type + "')");
   }
   return p;
 }
 
 PhaseFunction parsePhase(const json& j, const std::string& field) {
   PhaseFunction p;
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    fail(field + ".type", "missing (a phase function type)");
-  const std::string type = j["type"].get<std::string>();
-  using K = PhaseFunction::Kind;
-  bool found = false;
   std::string allowed;
-  for (K k : {K::Uniform, K::Rayleigh, K::HenyeyGreenstein, K::CornetteShanks, K::TwoLobeHG,
-              K::JendersieDeon}) {
-    allowed += (allowed.empty() ? "" : ", ") + phaseName(k);
+  using K = PhaseFunction::Kind;
+  const K kinds[] = {K::Uniform, K::Rayleigh, K::HenyeyGreenstein, K::CornetteShanks, K::TwoLobeHG, K::JendersieDeon};
+  for (K k : kinds) allowed += (allowed.empty() ? "" : "|") + phaseName(k);
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) {
+    fail(field + ".type must be " + allowed + " (got " +
+         (j.is_object() && j.contains("type") ? jsonValueText(j["type"]) : jsonValueText(j)) + ")");
+  }
+  object(j, field, {"type", "g", "g_back", "weight", "diameter_um"});
+  const std::string type = j["type"].get<std::string>();
+  bool found = false;
+  for (K k : kinds) {
     if (phaseName(k) == type) {
       p.kind = k;
       found = true;
     }
   }
-  if (!found) fail(field + ".type", "unknown '" + type + "' (allowed: " + allowed + ")");
-  if (j.contains("g")) p.g = getNumber(j, "g", field);
-  if (j.contains("g_back")) p.g_back = getNumber(j, "g_back", field);
-  if (j.contains("weight")) p.weight = getNumber(j, "weight", field);
-  if (j.contains("diameter_um")) p.diameter_um = getNumber(j, "diameter_um", field);
+  if (!found) fail(field + ".type must be " + allowed + " (got '" + type + "')");
+  if (j.contains("g")) p.g = number(j, "g", field, R(limits::kAsymmetry));
+  if (j.contains("g_back")) p.g_back = number(j, "g_back", field, R(limits::kAsymmetry));
+  if (j.contains("weight")) p.weight = number(j, "weight", field, {0, 1});
+  if (j.contains("diameter_um")) p.diameter_um = number(j, "diameter_um", field, {0, 50}, "um");
   return p;
 }
 
@@ -173,13 +258,18 @@ json densityToJson(const DensityProfile& p) {
           {"values", g.values}};
 }
 
-void checkSpectrum(const Spectrum& s, size_t n, const std::string& field, double lo, double hi,
+void checkSpectrum(const Spectrum& s, size_t n, const std::string& field, const Range& r, const char* unit,
                    const std::vector<double>& wl) {
-  if (s.size() != n) fail(field, "needs one value per wavelength (" + std::to_string(n) + ")");
-  for (size_t i = 0; i < n; ++i)
-    if (!(s[i] >= lo && s[i] <= hi))
-      fail(field, "must be in [" + num(lo) + ", " + (std::isinf(hi) ? std::string("inf") : num(hi)) +
-                      "], got " + num(s[i]) + " at " + num(wl[i]) + " nm");
+  if (s.size() != n) fail(field + " needs one value per wavelength (" + std::to_string(n) + ", got " + std::to_string(s.size()) + ")");
+  for (size_t i = 0; i < n; ++i) {
+    if (!r.contains(s[i])) {
+      fail(field + " must be in " + rangeText(r, unit) + " (got " + num(s[i]) + " at " + num(wl[i]) + " nm)");
+    }
+  }
+}
+
+void checkValue(double v, const std::string& field, const Range& r, const char* unit) {
+  if (!r.contains(v)) fail(field + " must be in " + rangeText(r, unit) + " (got " + num(v) + ")");
 }
 
 void validateDensity(const DensityProfile& p, const std::string& field) {
@@ -187,96 +277,153 @@ void validateDensity(const DensityProfile& p, const std::string& field) {
     case DensityProfile::Kind::Constant:
       return;
     case DensityProfile::Kind::Exponential:
-      if (!(p.scale_height_m > 0 && std::isfinite(p.scale_height_m)))
-        fail(field + ".scale_height_m", "must be > 0, got " + num(p.scale_height_m));
+      checkValue(p.scale_height_m, field + ".scale_height_m", R(limits::kScaleHeightM), "m");
       return;
     case DensityProfile::Kind::Layers: {
       const auto& a = p.layer_altitude_m;
-      if (a.size() < 2 || a.size() != p.layer_density.size())
-        fail(field, "layers need >= 2 points and as many densities as altitudes");
-      for (size_t i = 1; i < a.size(); ++i)
-        if (!(a[i] > a[i - 1])) fail(field + ".altitude_m", "must be strictly increasing");
-      for (double d : p.layer_density)
-        if (!(d >= 0 && std::isfinite(d))) fail(field + ".density", "must be >= 0, got " + num(d));
+      if (a.size() < 2 || a.size() > limits::kMaxLayers || a.size() != p.layer_density.size()) {
+        fail(field + " layers need 2 to " + std::to_string(limits::kMaxLayers) +
+             " points and as many densities as altitudes (got " + std::to_string(a.size()) + " altitudes, " +
+             std::to_string(p.layer_density.size()) + " densities)");
+      }
+      for (size_t i = 0; i < a.size(); ++i) {
+        checkValue(a[i], field + ".altitude_m[" + std::to_string(i) + "]", R(limits::kLayerAltitudeM), "m");
+      }
+      strictlyIncreasing(a, field + ".altitude_m");
+      for (size_t i = 0; i < a.size(); ++i) {
+        checkValue(p.layer_density[i], field + ".density[" + std::to_string(i) + "]", R(limits::kDensity), "");
+      }
       return;
     }
     case DensityProfile::Kind::Grid: {
-      if (!p.grid) fail(field, "grid profile without a grid");
+      if (!p.grid) fail(field + " is a grid profile without a grid");
       const DensityGrid& g = *p.grid;
-      if (g.nx < 1 || g.ny < 1 || g.nz < 1) fail(field, "nx, ny, nz must be >= 1");
-      if (g.values.size() != static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny) * static_cast<size_t>(g.nz))
-        fail(field + ".values", "must have nx*ny*nz entries");
-      if (!(g.hi.x > g.lo.x && g.hi.y > g.lo.y && g.hi.z > g.lo.z)) fail(field, "hi_m must exceed lo_m on every axis");
-      for (double v : g.values)
-        if (!(v >= 0 && std::isfinite(v))) fail(field + ".values", "must be >= 0, got " + num(v));
+      const int side = limits::kMaxGridSide;
+      if (g.nx < 1 || g.ny < 1 || g.nz < 1 || g.nx > side || g.ny > side || g.nz > side) {
+        fail(field + ".nx, ny, nz must be in [1, " + std::to_string(side) + "] (got " + std::to_string(g.nx) + ", " +
+             std::to_string(g.ny) + ", " + std::to_string(g.nz) + ")");
+      }
+      if (g.values.size() != static_cast<size_t>(g.nx) * static_cast<size_t>(g.ny) * static_cast<size_t>(g.nz)) {
+        fail(field + ".values must have nx*ny*nz entries (got " + std::to_string(g.values.size()) + ")");
+      }
+      const double lo[3] = {g.lo.x, g.lo.y, g.lo.z}, hi[3] = {g.hi.x, g.hi.y, g.hi.z};
+      for (int k = 0; k < 3; ++k) {
+        checkValue(lo[k], field + ".lo_m[" + std::to_string(k) + "]", R(limits::kGridCornerM), "m");
+        checkValue(hi[k], field + ".hi_m[" + std::to_string(k) + "]", R(limits::kGridCornerM), "m");
+        if (!(hi[k] > lo[k])) {
+          fail(field + ".hi_m[" + std::to_string(k) + "] must exceed lo_m[" + std::to_string(k) + "] (got " +
+               num(hi[k]) + " <= " + num(lo[k]) + ")");
+        }
+      }
+      for (size_t i = 0; i < g.values.size(); ++i) {
+        checkValue(g.values[i], field + ".values[" + std::to_string(i) + "]", R(limits::kDensity), "");
+      }
       return;
     }
+  }
+}
+
+void validatePhaseLimits(const PhaseFunction& p, const std::string& field) {
+  using K = PhaseFunction::Kind;
+  if (p.kind == K::HenyeyGreenstein || p.kind == K::CornetteShanks || p.kind == K::TwoLobeHG) {
+    checkValue(p.g, field + ".g", R(limits::kAsymmetry), "");
+  }
+  if (p.kind == K::TwoLobeHG) {
+    checkValue(p.g_back, field + ".g_back", R(limits::kAsymmetry), "");
+    checkValue(p.weight, field + ".weight", {0, 1}, "");
+  }
+  if (p.kind == K::JendersieDeon) checkValue(p.diameter_um, field + ".diameter_um", R(limits::kDropletDiameterUm), "um");
+  try {
+    validatePhase(p);
+  } catch (const std::invalid_argument& e) {
+    fail(field + ": " + e.what());
   }
 }
 
 }  // namespace
 
 void validateWavelengths(const std::vector<double>& wl) {
-  if (wl.empty()) fail("--wavelengths", "at least one wavelength is required");
-  for (double l : wl)
-    if (!(l > 0 && std::isfinite(l))) fail("--wavelengths", "must be > 0 nm, got " + num(l));
+  if (wl.empty() || wl.size() > limits::kMaxTableSamples) {
+    fail("--wavelengths needs 1 to " + std::to_string(limits::kMaxTableSamples) + " wavelengths (got " +
+         std::to_string(wl.size()) + ")");
+  }
+  for (double l : wl) {
+    if (!R(limits::kWavelengthNm).contains(l)) {
+      fail("--wavelengths must be in " + rangeText(R(limits::kWavelengthNm), "nm") + " (got " + num(l) + ")");
+    }
+  }
 }
 
 void validateAtmosphere(const Atmosphere& a) {
   validateWavelengths(a.wavelengths_nm);
   const size_t n = a.wavelengths_nm.size();
-  const double inf = INFINITY;
-  if (!(a.bottom_radius_m > 0 && std::isfinite(a.bottom_radius_m)))
-    fail("bottom_radius_m", "must be > 0, got " + num(a.bottom_radius_m));
-  if (!(a.top_radius_m > a.bottom_radius_m && std::isfinite(a.top_radius_m)))
-    fail("top_radius_m", "must be > bottom_radius_m (" + num(a.bottom_radius_m) + "), got " + num(a.top_radius_m));
-  if (!(a.sun_angular_radius_rad > 0 && a.sun_angular_radius_rad <= 0.5))
-    fail("sun_angular_radius_rad", "must be in (0, 0.5], got " + num(a.sun_angular_radius_rad));
-  checkSpectrum(a.solar_irradiance, n, "solar_irradiance", 0, inf, a.wavelengths_nm);
-  checkSpectrum(a.ground_albedo, n, "ground_albedo", 0, 1, a.wavelengths_nm);
+  const auto& wl = a.wavelengths_nm;
+  checkValue(a.bottom_radius_m, "bottom_radius_m", R(limits::kBottomRadiusM), "m");
+  if (!R(limits::kThicknessM).contains(a.top_radius_m - a.bottom_radius_m)) {
+    fail("top_radius_m must lie " + rangeText(R(limits::kThicknessM), "m") + " above bottom_radius_m (" +
+         num(a.bottom_radius_m) + " m) (got " + num(a.top_radius_m) + ", " + num(a.top_radius_m - a.bottom_radius_m) +
+         " m above)");
+  }
+  checkValue(a.sun_angular_radius_rad, "sun_angular_radius_rad", R(limits::kSunAngularRadiusRad), "rad");
+  checkSpectrum(a.solar_irradiance, n, "solar_irradiance", R(limits::kSolarIrradiance), "W m^-2 nm^-1", wl);
+  checkSpectrum(a.ground_albedo, n, "ground_albedo", {0, 1}, "", wl);
+  if (a.components.size() > limits::kMaxComponents) {
+    fail("components must hold at most " + std::to_string(limits::kMaxComponents) + " entries (got " +
+         std::to_string(a.components.size()) + ")");
+  }
   for (size_t c = 0; c < a.components.size(); ++c) {
     const Component& comp = a.components[c];
     const std::string f = "components[" + std::to_string(c) + "]";
-    checkSpectrum(comp.sigma_a, n, f + ".sigma_a", 0, inf, a.wavelengths_nm);
-    checkSpectrum(comp.sigma_s, n, f + ".sigma_s", 0, inf, a.wavelengths_nm);
-    checkSpectrum(comp.sigma_e, n, f + ".sigma_e", 0, inf, a.wavelengths_nm);
+    checkSpectrum(comp.sigma_a, n, f + ".sigma_a", R(limits::kCoefficientPerM), "m^-1", wl);
+    checkSpectrum(comp.sigma_s, n, f + ".sigma_s", R(limits::kCoefficientPerM), "m^-1", wl);
+    checkSpectrum(comp.sigma_e, n, f + ".sigma_e", R(limits::kEmission), "W m^-3 sr^-1 nm^-1", wl);
     validateDensity(comp.density, f + ".density");
-    try {
-      validatePhase(comp.phase);
-    } catch (const std::invalid_argument& e) {
-      fail(f + ".phase", e.what());
-    }
+    validatePhaseLimits(comp.phase, f + ".phase");
   }
 }
 
 Atmosphere atmosphereFromJson(const json& j, const std::vector<double>& wl) {
   validateWavelengths(wl);
-  if (!j.is_object()) fail("atmosphere", "must be a JSON object");
+  object(j, "", {"name", "source", "bottom_radius_m", "top_radius_m", "sun_angular_radius_rad", "solar_irradiance",
+                 "ground_albedo", "components"});
   Atmosphere a;
   a.wavelengths_nm = wl;
-  a.name = j.value("name", std::string("unnamed"));
-  if (j.contains("bottom_radius_m")) a.bottom_radius_m = getNumber(j, "bottom_radius_m", "atmosphere");
-  if (j.contains("top_radius_m")) a.top_radius_m = getNumber(j, "top_radius_m", "atmosphere");
-  if (j.contains("sun_angular_radius_rad"))
-    a.sun_angular_radius_rad = getNumber(j, "sun_angular_radius_rad", "atmosphere");
-  if (!j.contains("solar_irradiance")) fail("solar_irradiance", "missing (a SPECTRUM)");
+  a.name = j.contains("name") ? text(j, "name", "") : std::string("unnamed");
+  if (j.contains("source")) text(j, "source", "");
+  if (j.contains("bottom_radius_m")) a.bottom_radius_m = number(j, "bottom_radius_m", "", R(limits::kBottomRadiusM), "m");
+  if (j.contains("top_radius_m")) a.top_radius_m = number(j, "top_radius_m", "");
+  if (j.contains("sun_angular_radius_rad")) {
+    a.sun_angular_radius_rad = number(j, "sun_angular_radius_rad", "", R(limits::kSunAngularRadiusRad), "rad");
+  }
+  if (!j.contains("solar_irradiance")) fail("solar_irradiance is missing (a SPECTRUM in W m^-2 nm^-1)");
   a.solar_irradiance = parseSpectrum(j["solar_irradiance"], wl, "solar_irradiance");
   a.ground_albedo = j.contains("ground_albedo") ? parseSpectrum(j["ground_albedo"], wl, "ground_albedo")
                                                 : Spectrum(wl.size(), 0.0);
-  if (!j.contains("components") || !j["components"].is_array()) fail("components", "missing (an array)");
-  for (size_t c = 0; c < j["components"].size(); ++c) {
-    const json& cj = j["components"][c];
+  if (!j.contains("components") || !j["components"].is_array()) {
+    fail("components must be an array of components (got " +
+         (j.contains("components") ? jsonValueText(j["components"]) : std::string("nothing")) + ")");
+  }
+  const json& components = j["components"];
+  if (components.size() > limits::kMaxComponents) {
+    fail("components must hold at most " + std::to_string(limits::kMaxComponents) + " entries (got " +
+         std::to_string(components.size()) + ")");
+  }
+  for (size_t c = 0; c < components.size(); ++c) {
     const std::string f = "components[" + std::to_string(c) + "]";
+    const json& cj = object(components[c], f, {"name", "sigma_s", "sigma_a", "sigma_e", "extinction",
+                                               "single_scattering_albedo", "density", "phase"});
     Component comp;
-    comp.name = cj.value("name", "component" + std::to_string(c));
+    comp.name = cj.contains("name") ? text(cj, "name", f) : "component" + std::to_string(c);
     const bool by_extinction = cj.contains("extinction");
     if (by_extinction) {
-      if (cj.contains("sigma_s") || cj.contains("sigma_a"))
-        fail(f, "give either extinction + single_scattering_albedo or sigma_s/sigma_a, not both");
-      if (!cj.contains("single_scattering_albedo")) fail(f + ".single_scattering_albedo", "missing (with extinction)");
+      if (cj.contains("sigma_s") || cj.contains("sigma_a")) {
+        fail(f + " gives extinction and sigma_s/sigma_a: give extinction + single_scattering_albedo or sigma_s/sigma_a");
+      }
+      if (!cj.contains("single_scattering_albedo")) fail(f + ".single_scattering_albedo is missing (with extinction)");
       const Spectrum ext = parseSpectrum(cj["extinction"], wl, f + ".extinction");
+      checkSpectrum(ext, wl.size(), f + ".extinction", R(limits::kCoefficientPerM), "m^-1", wl);
       const Spectrum ssa = parseSpectrum(cj["single_scattering_albedo"], wl, f + ".single_scattering_albedo");
-      checkSpectrum(ssa, wl.size(), f + ".single_scattering_albedo", 0, 1, wl);
+      checkSpectrum(ssa, wl.size(), f + ".single_scattering_albedo", {0, 1}, "", wl);
       // sigma_s = ssa sigma_t, sigma_a = (1 - ssa) sigma_t.
       for (size_t l = 0; l < wl.size(); ++l) {
         comp.sigma_s.push_back(ssa[l] * ext[l]);
@@ -287,13 +434,25 @@ Atmosphere atmosphereFromJson(const json& j, const std::vector<double>& wl) {
       comp.sigma_a = cj.contains("sigma_a") ? parseSpectrum(cj["sigma_a"], wl, f + ".sigma_a") : Spectrum(wl.size(), 0.0);
     }
     comp.sigma_e = cj.contains("sigma_e") ? parseSpectrum(cj["sigma_e"], wl, f + ".sigma_e") : Spectrum(wl.size(), 0.0);
-    if (!cj.contains("density")) fail(f + ".density", "missing");
+    if (!cj.contains("density")) fail(f + ".density is missing (exponential|constant|layers|grid)");
     comp.density = parseDensity(cj["density"], f + ".density");
     comp.phase = cj.contains("phase") ? parsePhase(cj["phase"], f + ".phase") : PhaseFunction{};
     a.components.push_back(comp);
   }
   validateAtmosphere(a);
   return a;
+}
+
+Atmosphere atmosphereFromJsonText(const std::string& text, const std::vector<double>& wl, const std::string& origin) {
+  const json j = parseJsonText(text, origin);
+  try {
+    return atmosphereFromJson(j, wl);
+  } catch (const std::invalid_argument& e) {
+    // Wavelength errors name the flag that chose them; everything else is the file's.
+    const std::string what = e.what();
+    if (origin.empty() || what.rfind("--", 0) == 0) throw;
+    fail(origin + ": " + what);
+  }
 }
 
 json atmosphereToJson(const Atmosphere& a) {
@@ -322,15 +481,7 @@ json atmosphereToJson(const Atmosphere& a) {
 }
 
 Atmosphere loadAtmosphereFile(const std::string& path, const std::vector<double>& wl) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("--atmosphere: cannot open '" + path + "'");
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw std::invalid_argument("--atmosphere: '" + path + "' is not valid JSON: " + e.what());
-  }
-  return atmosphereFromJson(j, wl);
+  return atmosphereFromJsonText(readInputFile("atmosphere file", path), wl, path);
 }
 
 Atmosphere loadPreset(const std::string& name, const std::vector<double>& wl) {
@@ -340,7 +491,7 @@ Atmosphere loadPreset(const std::string& name, const std::vector<double>& wl) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--preset: ") + e.what());
   }
-  return atmosphereFromJson(json::parse(text), wl);
+  return atmosphereFromJsonText(text, wl, "preset " + name);
 }
 
 }  // namespace sky::model

@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sky/model/json_text.h"
+
 namespace sky::model::fields {
 
 using Json = nlohmann::json;
@@ -68,7 +70,7 @@ inline void checkInteger(const std::string& path, long long v, long long lo, lon
 
 // A JSON number as a double; anything else is an error naming the type.
 inline double readNumber(const Json& j, const std::string& path, const Range& r) {
-  if (!j.is_number()) fail(path + " must be a number in " + r.text() + " (got " + j.dump() + ")");
+  if (!j.is_number()) fail(path + " must be a number in " + r.text() + " (got " + jsonValueText(j) + ")");
   return j.get<double>();
 }
 
@@ -77,10 +79,10 @@ inline long long readInteger(const Json& j, const std::string& path, long long l
   const std::string want = path + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (j.is_number_unsigned()) {
     const auto u = j.get<unsigned long long>();
-    if (u > static_cast<unsigned long long>(hi)) fail(want + " (got " + j.dump() + ")");
+    if (u > static_cast<unsigned long long>(hi)) fail(want + " (got " + jsonValueText(j) + ")");
     return static_cast<long long>(u);
   }
-  if (!j.is_number_integer()) fail(want + " (got " + j.dump() + ")");
+  if (!j.is_number_integer()) fail(want + " (got " + jsonValueText(j) + ")");
   const long long v = j.get<long long>();
   checkInteger(path, v, lo, hi);
   return v;
@@ -104,7 +106,7 @@ Field<T> numbers(std::string key, double (T::*m)[N], Range r, std::string doc) {
   return {key, std::move(doc), check,
           [m, r, check](T& o, const Json& j, const std::string& p) {
             if (!j.is_array() || j.size() != N) {
-              fail(p + " must be an array of " + std::to_string(N) + " numbers in " + r.text() + " (got " + j.dump() +
+              fail(p + " must be an array of " + std::to_string(N) + " numbers in " + r.text() + " (got " + jsonValueText(j) +
                    ")");
             }
             for (size_t i = 0; i < N; ++i) (o.*m)[i] = readNumber(j[i], p + "[" + std::to_string(i) + "]", r);
@@ -129,7 +131,7 @@ template <class T>
 Field<T> boolean(std::string key, bool T::*m, std::string doc) {
   return {key, std::move(doc), [](const T&, const std::string&) {},
           [m](T& o, const Json& j, const std::string& p) {
-            if (!j.is_boolean()) fail(p + " must be true or false (got " + j.dump() + ")");
+            if (!j.is_boolean()) fail(p + " must be true or false (got " + jsonValueText(j) + ")");
             o.*m = j.get<bool>();
           },
           [m](const T& o) { return Json(o.*m); }};
@@ -139,7 +141,7 @@ template <class T>
 Field<T> text(std::string key, std::string T::*m, std::string doc) {
   return {key, std::move(doc), [](const T&, const std::string&) {},
           [m](T& o, const Json& j, const std::string& p) {
-            if (!j.is_string()) fail(p + " must be a string (got " + j.dump() + ")");
+            if (!j.is_string()) fail(p + " must be a string (got " + jsonValueText(j) + ")");
             o.*m = j.get<std::string>();
           },
           [m](const T& o) { return Json(o.*m); }};
@@ -177,7 +179,7 @@ template <class T, class E>
 Field<T> choice(std::string key, E T::*m, const Names<E>& names, std::string doc) {
   return {key, std::move(doc), [](const T&, const std::string&) {},
           [m, &names](T& o, const Json& j, const std::string& p) {
-            if (!j.is_string()) fail(p + " must be " + namesText(names) + " (got " + j.dump() + ")");
+            if (!j.is_string()) fail(p + " must be " + namesText(names) + " (got " + jsonValueText(j) + ")");
             o.*m = parseName(names, j.get<std::string>(), p);
           },
           [m, &names](const T& o) { return Json(nameOf(names, o.*m)); }};
@@ -207,7 +209,7 @@ void checkAll(const Table<T>& table, const T& o, const std::string& path) {
 // sky.quality_level before sky.quality); a key the table does not have is an error.
 template <class T>
 void readAll(const Table<T>& table, T& o, const Json& j, const std::string& path) {
-  if (!j.is_object()) fail((path.empty() ? std::string("the scene") : path) + " must be an object (got " + j.dump() + ")");
+  if (!j.is_object()) fail((path.empty() ? std::string("the scene") : path) + " must be an object (got " + jsonValueText(j) + ")");
   for (const auto& [k, v] : j.items()) {
     (void)v;
     bool known = false;

@@ -1,11 +1,9 @@
 #include "sky/scene.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "fields.h"
+#include "sky/model/json_text.h"
 
 namespace sky {
 namespace {
@@ -230,13 +228,6 @@ void checkRelations(const Scene& s) {
   if (s.atmosphere.preset.empty() && s.atmosphere.file.empty()) fail("atmosphere needs a preset or a file");
 }
 
-// "parse error at line 1, column 5: ..." without the library's "[json.exception...] " prefix.
-std::string jsonErrorText(const std::exception& e) {
-  const std::string w = e.what();
-  const auto close = w.find("] ");
-  return w.rfind("[json.exception", 0) == 0 && close != std::string::npos ? w.substr(close + 2) : w;
-}
-
 }  // namespace
 
 std::string projectionName(Projection p) { return nameOf(projectionNames(), p); }
@@ -307,26 +298,21 @@ AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
 }
 
 Scene sceneFromJson(const std::string& text, const std::string& origin) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {
-    fail(origin + ": " + jsonErrorText(e));
-  }
+  // Every error names the origin (the file) and the JSON path of the value.
+  const std::string prefix = origin.empty() ? "" : origin + ": ";
+  const Json j = model::parseJsonText(text, origin);
   Scene s;
-  readAll(sceneTable(), s, j, "");
-  checkRelations(s);
+  try {
+    readAll(sceneTable(), s, j, "");
+    checkRelations(s);
+  } catch (const std::invalid_argument& e) {
+    fail(prefix + e.what());
+  }
   return s;
 }
 
 Scene loadSceneFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) fail("--scene: " + path + " is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail("--scene: cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  Scene s = sceneFromJson(text.str(), path);
+  Scene s = sceneFromJson(model::readInputFile("--scene", path), path);
   // A relative atmosphere file is relative to the scene file.
   if (!s.atmosphere.file.empty() && s.atmosphere.file.front() != '/') {
     const auto slash = path.find_last_of('/');
