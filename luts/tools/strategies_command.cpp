@@ -16,11 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "args.h"
 #include "commands.h"
 #include "common_flags.h"
 #include "reference/cloud_scene.h"
 #include "reference/strategy_runner.h"
 #include "reference/strategy_storage.h"
+#include "sky/model/output_file.h"
+#include "sky/scene.h"
 
 namespace sky::ref::tools {
 
@@ -30,34 +33,38 @@ using namespace sky::ref::strategy;
 
 const std::vector<std::string> kScenes{"slab", "earth-ground", "earth-orbit", "cloud", "grid", "points"};
 
+// A comma-separated list of names, each one of `allowed`, no empty item (the parser's list rule).
 std::vector<std::string> splitList(const std::string& flag, const std::string& text,
                                    const std::vector<std::string>& allowed) {
+  std::string names;
+  for (const auto& a : allowed) names += (names.empty() ? "" : "|") + a;
+  const std::string rule = flag + " must be a comma-separated list of " + names + " without empty items";
   std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (std::find(allowed.begin(), allowed.end(), item) == allowed.end()) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ",") + a;
-      throw UsageError(flag + ": unknown name '" + item + "' (allowed: " + list + ")");
-    }
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (item.empty()) throw UsageError(rule + " (got '" + text + "')");
+    if (std::find(allowed.begin(), allowed.end(), item) == allowed.end())
+      throw UsageError(rule + " (got unknown name '" + item + "')");
     out.push_back(item);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
-  if (out.empty()) throw UsageError(flag + " expects a comma-separated list");
   return out;
 }
 
-void checkDirectory(const std::string& flag, const std::string& path, bool is_file) {
-  if (path.find('\'') != std::string::npos) throw UsageError(flag + " " + path + ": must not contain a quote");
-  const std::filesystem::path p = std::filesystem::absolute(path);
-  const std::filesystem::path dir = is_file ? p.parent_path() : p;
-  if (!std::filesystem::is_directory(dir)) throw UsageError(flag + ": no directory '" + dir.string() + "'");
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(flag + ": directory '" + dir.string() + "' is not writable");
+// gnuplot gets the paths inside single quotes (plotScene).
+void refuseQuote(const std::string& flag, const std::string& path) {
+  if (path.find('\'') != std::string::npos) throw UsageError(flag + " " + path + ": must not contain a quote (gnuplot reads it)");
 }
 
+// gnuplot writes the PNG into the output's locked temporary (sky/model/output_file.h), which is
+// then renamed onto DIR/strategies_SCENE.png.
 void plotScene(const std::string& csv, const std::string& scene, const std::string& png) {
-  const std::string tmp = png + ".tmp" + std::to_string(::getpid()) + ".png";
-  const std::string vars = "csv='" + csv + "'; scene='" + scene + "'; png='" + tmp + "'";
+  sky::model::OutputFile out("--plot-dir", png);
+  refuseQuote("--plot-dir", out.tempPath());
+  const std::string vars = "csv='" + csv + "'; scene='" + scene + "'; png='" + out.tempPath() + "'";
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("--plot-dir: fork failed");
   if (pid == 0) {
@@ -67,11 +74,9 @@ void plotScene(const std::string& csv, const std::string& scene, const std::stri
     ::_exit(127);
   }
   int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(tmp);
+  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("--plot-dir: gnuplot failed for " + png);
-  }
-  std::filesystem::rename(tmp, png);
+  out.commit();
 }
 
 // The path-traced truths (minutes each) kept between runs: one tab-separated line per scene,
@@ -94,19 +99,27 @@ struct TruthCache {
     }
     return false;
   }
+  // Appends by rewriting the whole file through sky/model/output_file.h (never a half line).
   void store(const StrategyScene& s, long paths) const {
-    std::ofstream f(path, std::ios::app);
+    std::string text;
+    {
+      std::ifstream f(path);
+      std::stringstream all;
+      all << f.rdbuf();
+      text = all.str();
+    }
+    if (!text.empty() && text.back() != '\n') text += '\n';
     char v[64];
     std::snprintf(v, sizeof v, "%.17g\t%.17g", s.truth, s.truth_se);
-    f << s.name << '\t' << paths << '\t' << v << '\t' << s.description << '\t' << s.truth_source << '\n';
-    if (!f) throw std::runtime_error("--truth-cache: cannot append to " + path);
+    text += s.name + '\t' + std::to_string(paths) + '\t' + v + '\t' + s.description + '\t' + s.truth_source + '\n';
+    sky::model::writeOutputFile("--truth-cache", path, text);
   }
 };
 
 }  // namespace
 
 int runStrategiesCommand(int argc, char** argv) {
-  ArgParser p("strategies",
+  ArgParser p("sky-ref strategies",
               "[--scenes LIST] [--strategies LIST] [--levels N] [--max-seconds S] [--truth-paths N] "
               "[--cloud-scene FILE] [--truth-cache FILE] [--quick] [--no-transmittance] [--seed S] [--threads N] [--out FILE.csv] "
               "[--efficiency FILE.csv] [--storage FILE.csv] [--plot-dir DIR] [--quiet]",
@@ -119,26 +132,27 @@ int runStrategiesCommand(int argc, char** argv) {
               "solver, the demo cloud against the reference cloud path tracer, and the same cloud's column\n"
               "as a grid and as a point set) at growing budgets (x4 per level). CSV: one row per run.\n"
               "Time is process CPU time (all threads). See docs/strategies.md.");
-  std::string scene_list, strategy_list;
+  std::string scene_list;
   for (const auto& s : kScenes) scene_list += (scene_list.empty() ? "" : ",") + s;
-  p.option("--scenes", "LIST", "comma-separated scenes: " + scene_list, "all");
-  p.option("--strategies", "LIST", "comma-separated strategy names (see docs/strategies.md; T-NAME: transmittance only)",
-           "all");
-  p.option("--levels", "N", "budget levels, [1, 8]", "4 (--quick: 2)");
-  p.option("--max-seconds", "S", "CPU seconds per run before a strategy stops climbing, [0.1, 1e5]", "60");
-  p.option("--truth-paths", "N", "paths of the cloud / grid / points truths, [1000, 1e9]", "2000000 (--quick: 100000)");
-  p.option("--cloud-scene", "FILE", "scene file whose clouds the cloud scenes use", SKY_REF_DEMO_CLOUD_SCENE);
-  p.option("--truth-cache", "FILE", "reuse the cloud / grid / points truths kept there (same scene and --truth-paths), "
-           "append the ones computed");
-  p.toggle("--quick", "small noise volumes, coarse column and orders grids, 2 levels: a smoke run");
-  p.toggle("--no-transmittance", "skip the transmittance strategies");
-  p.option("--seed", "S", "random seed, [0, 9e15]", "1");
-  p.option("--threads", "N", "worker threads, [1, 256]", "all cores");
-  p.option("--out", "FILE.csv", "rows (stdout if absent)");
-  p.option("--efficiency", "FILE.csv", "each strategy's row at its largest budget with its efficiency");
-  p.option("--storage", "FILE.csv", "storage comparison of the cloud column (grid, points, procedural)");
-  p.option("--plot-dir", "DIR", "write DIR/strategies_SCENE.png (needs --out and gnuplot)");
-  p.toggle("--quiet", "no progress lines on stderr");
+  p.addText("--scenes", "LIST", "comma-separated scenes: " + scene_list, "all");
+  p.addText("--strategies", "LIST", "comma-separated strategy names (see docs/strategies.md; T-NAME: transmittance only)",
+            "all");
+  p.addInteger("--levels", "N", 1, 8, "budget levels, [1, 8]", "4 (--quick: 2)");
+  p.addNumber("--max-seconds", "S", {0.1, 1e5}, "CPU seconds per run before a strategy stops climbing, [0.1, 1e5]", "60");
+  p.addInteger("--truth-paths", "N", 1000, 1000000000LL, "paths of the cloud / grid / points truths, [1000, 1e9]",
+               "2000000 (--quick: 100000)");
+  p.addText("--cloud-scene", "FILE", "scene file whose clouds the cloud scenes use", SKY_REF_DEMO_CLOUD_SCENE);
+  p.addText("--truth-cache", "FILE.tsv",
+            "reuse the cloud / grid / points truths kept there (same scene and --truth-paths), add the ones computed");
+  p.addToggle("--quick", "small noise volumes, coarse column and orders grids, 2 levels: a smoke run");
+  p.addToggle("--no-transmittance", "skip the transmittance strategies");
+  p.addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
+  p.addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
+  p.addOutput("--out", "FILE.csv", {".csv"}, "rows (stdout if absent or -)", true);
+  p.addOutput("--efficiency", "FILE.csv", {".csv"}, "each strategy's row at its largest budget with its efficiency");
+  p.addOutput("--storage", "FILE.csv", {".csv"}, "storage comparison of the cloud column (grid, points, procedural)");
+  p.addText("--plot-dir", "DIR", "write DIR/strategies_SCENE.png (needs --out FILE.csv and gnuplot)");
+  p.addToggle("--quiet", "no progress lines on stderr");
   if (!p.parse(argc, argv)) return 0;
 
   const bool quick = p.has("--quick");
@@ -150,19 +164,24 @@ int runStrategiesCommand(int argc, char** argv) {
   }
   SweepOptions so;
   if (p.has("--strategies")) so.only = splitList("--strategies", p.text("--strategies"), allowed);
-  so.levels = static_cast<int>(p.integer("--levels", 1, 8, quick ? 2 : 4));
-  so.max_seconds = p.number("--max-seconds", 0.1, 1e5, 60);
+  so.levels = static_cast<int>(p.integer("--levels", quick ? 2 : 4));
+  so.max_seconds = p.number("--max-seconds", 60);
   so.transmittance = !p.has("--no-transmittance");
-  so.seed = static_cast<std::uint64_t>(p.integer("--seed", 0, 9000000000000000L, 1));
-  so.threads = static_cast<int>(p.integer("--threads", 1, 256, 0));
+  so.seed = static_cast<std::uint64_t>(p.integer("--seed", 1));
+  so.threads = static_cast<int>(p.integer("--threads", 0));
   so.progress = !p.has("--quiet");
-  const long truth_paths = p.integer("--truth-paths", 1000, 1000000000L, quick ? 100000 : 2000000);
-  for (const char* f : {"--out", "--efficiency", "--storage", "--truth-cache"})
-    if (p.has(f)) checkDirectory(f, p.text(f), true);
+  const long truth_paths = static_cast<long>(p.integer("--truth-paths", quick ? 100000 : 2000000));
+  std::vector<std::pair<std::string, std::string>> derived;
+  if (p.has("--truth-cache")) derived.emplace_back("--truth-cache", p.text("--truth-cache"));
   if (p.has("--plot-dir")) {
-    if (!p.has("--out")) throw UsageError("--plot-dir needs --out (gnuplot reads the rows from that file)");
-    checkDirectory("--plot-dir", p.text("--plot-dir"), false);
+    const std::string out = p.text("--out");
+    if (out.empty() || out == "-") throw UsageError("--plot-dir needs --out FILE.csv (gnuplot reads the rows from that file)");
+    refuseQuote("--out", std::filesystem::absolute(out).string());
+    const std::filesystem::path dir = p.text("--plot-dir");
+    if (!std::filesystem::is_directory(dir)) throw UsageError("--plot-dir " + dir.string() + ": not a directory");
+    for (const std::string& s : scenes) derived.emplace_back("--plot-dir", (dir / ("strategies_" + s + ".png")).string());
   }
+  p.checkOutputs(derived);  // before minutes of truths and sweeps
   auto wants = [&](const std::string& s) { return std::find(scenes.begin(), scenes.end(), s) != scenes.end(); };
 
   // The cloud scenes from the scene file.
@@ -170,9 +189,9 @@ int runStrategiesCommand(int argc, char** argv) {
   const bool cloudy = wants("cloud") || wants("grid") || wants("points") || p.has("--storage");
   if (cloudy) {
     const std::string file = p.text("--cloud-scene", SKY_REF_DEMO_CLOUD_SCENE);
-    sky::Scene scene;
+    // The scene reader's messages name the file and the field.
+    const sky::Scene scene = sky::loadSceneFile(file);
     try {
-      scene = sky::loadSceneFile(file);
       const Atmosphere atm = atmosphereFromScene(scene);
       cs.params = cloudParamsFromScene(scene, atm.bottom_radius_m);
     } catch (const std::invalid_argument& e) {
@@ -231,12 +250,12 @@ int runStrategiesCommand(int argc, char** argv) {
   }
   std::string csv = strategyCsvHeader() + "\n";
   for (const StrategyRow& r : rows) csv += strategyCsvLine(r) + "\n";
-  writeOutput(p.text("--out"), csv);
+  writeOutput("--out", p.text("--out"), csv);
   const std::vector<StrategyRow> last = finalRows(rows);
   if (p.has("--efficiency")) {
     std::string e = strategyCsvHeader() + "\n";
     for (const StrategyRow& r : last) e += strategyCsvLine(r) + "\n";
-    writeOutput(p.text("--efficiency"), e);
+    writeOutput("--efficiency", p.text("--efficiency"), e);
   }
   if (so.progress) {
     std::fprintf(stderr, "[strategies] efficiency 1 / (relative MSE x CPU s) at the largest budget:\n");
@@ -250,7 +269,7 @@ int runStrategiesCommand(int argc, char** argv) {
                                              : compareStorage(cs, {100, 50, 25}, {100, 50, 35}, 200000, 400, so.progress);
     std::string t = storageCsvHeader() + "\n";
     for (const StorageRow& r : sr) t += storageCsvLine(r) + "\n";
-    writeOutput(p.text("--storage"), t);
+    writeOutput("--storage", p.text("--storage"), t);
   }
   if (p.has("--plot-dir"))
     for (const StrategyScene& s : list)
