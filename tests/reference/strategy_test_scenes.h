@@ -44,9 +44,9 @@ inline CloudSceneSpec demoCloudSpec(bool full) {
 
 inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 400000) {
   std::vector<TestScene> out;
-  out.push_back({makeSlabScene(), full ? 100000 : 4000, full ? 100000 : 4000});
+  out.push_back({makeSlabScene(), full ? 100000 : 4000, full ? 100000 : 4000, nullptr});
   for (bool orbit : {false, true}) {
-    TestScene t{makeEarthScene(orbit), full ? 40000 : 3000, full ? 20000 : 1000};
+    TestScene t{makeEarthScene(orbit), full ? 40000 : 3000, full ? 20000 : 1000, nullptr};
     if (!full) {
       t.scene.problem.max_orders = 1;
       t.scene.truth = singleScattering(*t.scene.atmosphere, t.scene.query).radiance[0];
@@ -60,7 +60,7 @@ inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 4
     computeOrdersTruth(earth, {});
   }
   const CloudSceneSpec cs = demoCloudSpec(full);
-  TestScene cloud{makeCloudScene(cs), full ? 20000 : 2000, full ? 400 : 0};
+  TestScene cloud{makeCloudScene(cs), full ? 20000 : 2000, full ? 400 : 0, nullptr};
   if (full) {
     computeCloudTruth(cloud.scene, cs, truth_paths, 0, false);
     cloud.order1 = std::make_shared<StrategyScene>(cloud.scene);
@@ -71,7 +71,7 @@ inline std::vector<TestScene> strategyTestScenes(bool full, long truth_paths = 4
   out.push_back(std::move(cloud));
   for (bool points : {false, true}) {
     TestScene col{points ? makeCloudPointsScene(cs) : makeCloudGridScene(cs), full ? 20000 : 2000,
-                  full ? 400 : (points ? 150 : 300)};
+                  full ? 400 : (points ? 150 : 300), nullptr};
     auto single = [](StrategyScene& sc) {
       sc.problem.max_orders = 1;
       const QuadratureEstimate q = singleScatteringQuadrature(sc.problem);
