@@ -9,7 +9,8 @@
 #           tests/bench/plot_strategies.gp
 if (!exists("csv") || !exists("png") || !exists("scene")) { print "set csv='FILE.csv', scene='NAME' and png='FILE.png' with -e"; exit status 2 }
 
-set terminal pngcairo size 1500,560 font "DejaVu Sans,10" noenhanced
+# libgd's indexed PNG: a fifth of pngcairo's bytes for line plots.
+set terminal png size 1100,420 font "DejaVu Sans,8" noenhanced
 set output png
 set datafile separator comma
 set datafile columnheaders
@@ -18,7 +19,7 @@ set grid xtics ytics mxtics mytics lc rgb "#e4e4e4"
 set format y "%g"
 set format x "%g"
 set xlabel "CPU seconds (all threads)"
-set key outside right top spacing 1.05 font ",9"
+set key outside right top spacing 1.0 font ",7"
 
 radiance = "uniform analytic march-fixed march-adaptive delta-global delta-grid delta-kdtree delta-native " . \
            "delta-kdtree-residual delta-kdtree-tracklength photon-map photon-map-small photon-map-progressive orders"
