@@ -22,6 +22,7 @@
 #include "reference/cloud_scene.h"
 #include "reference/strategy_runner.h"
 #include "reference/strategy_storage.h"
+#include "sky/model/json_text.h"
 #include "sky/model/output_file.h"
 #include "sky/scene.h"
 
@@ -189,7 +190,9 @@ int runStrategiesCommand(int argc, char** argv) {
   const bool cloudy = wants("cloud") || wants("grid") || wants("points") || p.has("--storage");
   if (cloudy) {
     const std::string file = p.text("--cloud-scene", SKY_REF_DEMO_CLOUD_SCENE);
-    // The scene reader's messages name the file and the field.
+    // Readable as --cloud-scene first (the scene reader would name it --scene); then the
+    // reader's messages name the file and the field.
+    sky::model::readInputFile("--cloud-scene", file);
     const sky::Scene scene = sky::loadSceneFile(file);
     try {
       const Atmosphere atm = atmosphereFromScene(scene);

@@ -64,4 +64,5 @@ sky_ref_cli_fails(cli_strategies_empty_item "--strategies must be a comma-separa
 sky_ref_cli_fails(cli_strategies_levels_range "--levels must be an integer in \\[1, 8\\] \\(got 9\\)" strategies --levels 9)
 sky_ref_cli_fails(cli_strategies_max_seconds_range "--max-seconds must be a number in \\[0.1, 100000\\]" strategies --max-seconds 0)
 sky_ref_cli_fails(cli_strategies_out_extension "--out .*csv" strategies --scenes slab --out x.txt)
+sky_ref_cli_fails(cli_strategies_cloud_scene_missing "--cloud-scene /nonexistent/clouds.json: " strategies --scenes cloud --cloud-scene /nonexistent/clouds.json)
 sky_ref_cli_fails(cli_strategies_plot_needs_out "--plot-dir needs --out" strategies --scenes slab --plot-dir .)
