@@ -5,6 +5,11 @@ project(sky VERSION 0.2.0 LANGUAGES C CXX)
 option(SKY_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
 option(SKY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKY_BUILD_GL "Build the OpenGL engine, sky-render and sky-demo" ON)
+# The sanitizer build (tests/run.sh, clang): AddressSanitizer + UndefinedBehaviorSanitizer with
+# float-cast-overflow (which GCC's -fsanitize=undefined leaves out); SKY_FUZZ adds the libFuzzer
+# harnesses of tests/fuzz and coverage instrumentation for them.
+option(SKY_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow (clang)" OFF)
+option(SKY_FUZZ "Build the libFuzzer harnesses (tests/fuzz; needs clang and SKY_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,6 +28,21 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(sky_warnings INTERFACE -Wno-restrict)
 endif()
 
+if(SKY_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SKY_SANITIZE needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  set(SKY_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  if(SKY_FUZZ)
+    list(APPEND SKY_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${SKY_SANITIZER_FLAGS})
+  add_link_options(${SKY_SANITIZER_FLAGS})
+elseif(SKY_FUZZ)
+  message(FATAL_ERROR "SKY_FUZZ needs SKY_SANITIZE=ON")
+endif()
+
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenImageIO REQUIRED)
@@ -32,6 +52,11 @@ add_subdirectory(luts)
 if(SKY_BUILD_GL)
   add_subdirectory(engine)
   add_subdirectory(demo)
+elseif(SKY_FUZZ)
+  # sky-render's flag table is GL-free: the flag fuzzer of the GL-free sanitizer build parses it.
+  add_library(sky_render_flags STATIC demo/src/render_flags.cpp)
+  target_include_directories(sky_render_flags PUBLIC demo/src)
+  target_link_libraries(sky_render_flags PUBLIC sky_cli sky_model PRIVATE sky_warnings)
 endif()
 
 # The package: `cmake --install build --prefix P`, then find_package(sky 0.2 CONFIG REQUIRED)

@@ -1,8 +1,18 @@
 #pragma once
 // Subcommands of sky-ref. Each takes the arguments after the subcommand name (argv[0] is the
-// subcommand) and returns the process exit status.
+// subcommand) and returns the process exit status; each has its flag table in a function of its
+// own (make*Flags), which the flag fuzzer (tests/fuzz) parses too.
+#include <memory>
+
+#include "args.h"
 
 namespace sky::ref::tools {
+
+std::unique_ptr<ArgParser> makeRadianceFlags();
+std::unique_ptr<ArgParser> makeIrradianceFlags();
+std::unique_ptr<ArgParser> makeSlabFlags();
+std::unique_ptr<ArgParser> makeLutFlags();
+std::unique_ptr<ArgParser> makeImageFlags();
 
 // sky-ref radiance: sky radiance in one or many directions (radiance_command.cpp).
 int runRadianceCommand(int argc, char** argv);

@@ -25,8 +25,8 @@ std::string fmtNumber(double v) {
 }
 }  // namespace
 
-int runImageCommand(int argc, char** argv) {
-  ArgParser p("sky-ref image",
+std::unique_ptr<ArgParser> makeImageFlags() {
+  auto p = std::make_unique<ArgParser>("sky-ref image",
               "--scene FILE --out FILE.exr [--width W] [--height H] [--projection perspective|equirect] "
               "[--mode single|full] [--spp N] [--seed S] [--threads N] [--step M] [--sun-step M] [--quiet]",
               "Reference image of the scene's cloud layer alone: per pixel the in-scattered radiance L_c\n"
@@ -37,18 +37,24 @@ int runImageCommand(int argc, char** argv) {
               "--mode full: --spp paths per pixel of all orders (sun by ratio-tracked NEE, the scene's\n"
               "ambient sky light if enabled); SE of the mean. The scene's width, height and\n"
               "projection apply unless overridden. Prints the cost on stderr.");
-  p.addText("--scene", "FILE", "JSON scene file (engine scene format, its \"clouds\" object)");
-  p.addOutput("--out", "FILE.exr", {".exr"}, "output EXR (written to a temporary file renamed into place)");
-  p.addInteger("--width", "W", 1, 8192, "image width in pixels, [1, 8192]", "the scene's");
-  p.addInteger("--height", "H", 1, 8192, "image height in pixels, [1, 8192]", "the scene's");
-  p.addChoice("--projection", {"perspective", "equirect"}, "camera projection", "the scene's");
-  p.addChoice("--mode", {"single", "full"}, "estimator", "single");
-  p.addInteger("--spp", "N", 2, 10000000, "full: paths per pixel, [2, 10000000]", "64");
-  p.addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
-  p.addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
-  p.addNumber("--step", "M", {0.01, 1000}, "quadrature sub-step of the view ray in m, [0.01, 1000]", "10");
-  p.addNumber("--sun-step", "M", {0.01, 1000}, "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "20");
-  p.addToggle("--quiet", "no progress lines on stderr");
+  p->addText("--scene", "FILE", "JSON scene file (engine scene format, its \"clouds\" object)");
+  p->addOutput("--out", "FILE.exr", {".exr"}, "output EXR (written to a temporary file renamed into place)");
+  p->addInteger("--width", "W", 1, 8192, "image width in pixels, [1, 8192]", "the scene's");
+  p->addInteger("--height", "H", 1, 8192, "image height in pixels, [1, 8192]", "the scene's");
+  p->addChoice("--projection", {"perspective", "equirect"}, "camera projection", "the scene's");
+  p->addChoice("--mode", {"single", "full"}, "estimator", "single");
+  p->addInteger("--spp", "N", 2, 10000000, "full: paths per pixel, [2, 10000000]", "64");
+  p->addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
+  p->addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
+  p->addNumber("--step", "M", {0.01, 1000}, "quadrature sub-step of the view ray in m, [0.01, 1000]", "10");
+  p->addNumber("--sun-step", "M", {0.01, 1000}, "single: quadrature sub-step of the sun rays in m, [0.01, 1000]", "20");
+  p->addToggle("--quiet", "no progress lines on stderr");
+  return p;
+}
+
+int runImageCommand(int argc, char** argv) {
+  const std::unique_ptr<ArgParser> parser = makeImageFlags();
+  ArgParser& p = *parser;
   if (!p.parse(argc, argv)) return 0;
   if (!p.has("--scene")) throw UsageError("--scene is required (a JSON scene file)");
   if (!p.has("--out")) throw UsageError("--out is required (an .exr file)");

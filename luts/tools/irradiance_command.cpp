@@ -9,8 +9,8 @@
 
 namespace sky::ref::tools {
 
-int runIrradianceCommand(int argc, char** argv) {
-  ArgParser p("sky-ref irradiance",
+std::unique_ptr<ArgParser> makeIrradianceFlags() {
+  auto p = std::make_unique<ArgParser>("sky-ref irradiance",
               "[--preset NAME | --atmosphere FILE] --altitude M --sun-zenith DEG [--wavelengths LIST] "
               "[--orders N|all] [--out FILE]",
               "Irradiance on a horizontal plane in W m^-2 nm^-1: direct = the sun disc through the\n"
@@ -18,13 +18,19 @@ int runIrradianceCommand(int argc, char** argv) {
               "the sky radiance (all included orders, --method orders) times the cosine integrated over\n"
               "the upper hemisphere (16 x 24 Gauss-Legendre directions). Prints CSV\n"
               "wavelength_nm,direct,diffuse.");
-  addAtmosphereFlags(p);
-  p.addNumber("--altitude", "M", {0, 1e9}, "altitude above the ground in m, [0, 1e9]", "0");
-  p.addNumber("--sun-zenith", "DEG", {0, 180}, "sun zenith angle in degrees, [0, 180]");
-  p.addChoice("--method", {"orders"}, "estimator (the path tracer has no irradiance mode)", "orders");
-  addOrdersFlags(p);
-  p.addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
+  addAtmosphereFlags(*p);
+  p->addNumber("--altitude", "M", {0, 1e9}, "altitude above the ground in m, [0, 1e9]", "0");
+  p->addNumber("--sun-zenith", "DEG", {0, 180}, "sun zenith angle in degrees, [0, 180]");
+  p->addChoice("--method", {"orders"}, "estimator (the path tracer has no irradiance mode)", "orders");
+  addOrdersFlags(*p);
+  p->addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
               true);
+  return p;
+}
+
+int runIrradianceCommand(int argc, char** argv) {
+  const std::unique_ptr<ArgParser> parser = makeIrradianceFlags();
+  ArgParser& p = *parser;
   if (!p.parse(argc, argv)) return 0;
   p.checkOutputs();
   if (!p.has("--sun-zenith")) throw UsageError("--sun-zenith is required (degrees, [0, 180])");

@@ -114,7 +114,9 @@ struct Job {
   }
 };
 
-std::unique_ptr<ArgParser> makeParser() {
+}  // namespace
+
+std::unique_ptr<ArgParser> makeLutFlags() {
   auto p = std::make_unique<ArgParser>("sky-ref lut",
               "NAME [--preset NAME | --atmosphere FILE] [--wavelengths LIST] [--width W --height H]\n"
               "       [--altitude M --sun-zenith DEG (sky_view)] [--cosines N --azimuths N (multiple_scattering)]\n"
@@ -148,10 +150,8 @@ std::unique_ptr<ArgParser> makeParser() {
   return p;
 }
 
-}  // namespace
-
 int runLutCommand(int argc, char** argv) {
-  const std::unique_ptr<ArgParser> parser = makeParser();
+  const std::unique_ptr<ArgParser> parser = makeLutFlags();
   ArgParser& p = *parser;
   // NAME is the first word after `lut`; flags follow it.
   std::string name;

@@ -65,8 +65,8 @@ std::vector<Query> readQueries(const std::string& path) {
 
 }  // namespace
 
-int runRadianceCommand(int argc, char** argv) {
-  ArgParser p("sky-ref radiance",
+std::unique_ptr<ArgParser> makeRadianceFlags() {
+  auto p = std::make_unique<ArgParser>("sky-ref radiance",
               "[--preset NAME | --atmosphere FILE] --altitude M --sun-zenith DEG --view-zenith DEG "
               "--view-azimuth DEG [--wavelengths LIST] [--orders N|all] [--method orders|pathtrace] "
               "[--samples N] [--seed S] [--queries FILE.csv] [--out FILE]",
@@ -78,21 +78,27 @@ int runRadianceCommand(int argc, char** argv) {
               "residual is printed on stderr. --method pathtrace: unbiased Monte Carlo, std_error is\n"
               "the standard error of the mean. Angles: the camera's frame, +Z up; view-azimuth is\n"
               "measured from the sun's azimuth (0 = towards the sun).");
-  addAtmosphereFlags(p);
-  p.addNumber("--altitude", "M", kQueryBounds[0], "camera altitude above the ground in m, [0, 1e9] (may be above the top)",
+  addAtmosphereFlags(*p);
+  p->addNumber("--altitude", "M", kQueryBounds[0], "camera altitude above the ground in m, [0, 1e9] (may be above the top)",
               "0");
-  p.addNumber("--sun-zenith", "DEG", kQueryBounds[1], "sun zenith angle in degrees, [0, 180]");
-  p.addNumber("--view-zenith", "DEG", kQueryBounds[2], "view zenith angle in degrees, [0, 180]");
-  p.addNumber("--view-azimuth", "DEG", kQueryBounds[3], "view azimuth from the sun's azimuth in degrees, [-360, 360]",
+  p->addNumber("--sun-zenith", "DEG", kQueryBounds[1], "sun zenith angle in degrees, [0, 180]");
+  p->addNumber("--view-zenith", "DEG", kQueryBounds[2], "view zenith angle in degrees, [0, 180]");
+  p->addNumber("--view-azimuth", "DEG", kQueryBounds[3], "view azimuth from the sun's azimuth in degrees, [-360, 360]",
               "0");
-  p.addText("--queries", "FILE.csv", "many queries: CSV with columns altitude,sun_zenith,view_zenith,view_azimuth");
-  p.addChoice("--method", {"orders", "pathtrace"}, "estimator", "orders");
-  p.addInteger("--samples", "N", 1, 1000000000000LL, "pathtrace: maximum samples per wavelength, [1, 1e12]", "100000");
-  p.addInteger("--seed", "S", 0, 9000000000000000LL, "pathtrace: random seed, [0, 9e15]", "1");
-  p.addNumber("--target-error", "E", {0, 1}, "pathtrace: stop once every relative standard error < E, [0, 1]", "0 (off)");
-  addOrdersFlags(p);
-  p.addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
+  p->addText("--queries", "FILE.csv", "many queries: CSV with columns altitude,sun_zenith,view_zenith,view_azimuth");
+  p->addChoice("--method", {"orders", "pathtrace"}, "estimator", "orders");
+  p->addInteger("--samples", "N", 1, 1000000000000LL, "pathtrace: maximum samples per wavelength, [1, 1e12]", "100000");
+  p->addInteger("--seed", "S", 0, 9000000000000000LL, "pathtrace: random seed, [0, 9e15]", "1");
+  p->addNumber("--target-error", "E", {0, 1}, "pathtrace: stop once every relative standard error < E, [0, 1]", "0 (off)");
+  addOrdersFlags(*p);
+  p->addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
               true);
+  return p;
+}
+
+int runRadianceCommand(int argc, char** argv) {
+  const std::unique_ptr<ArgParser> parser = makeRadianceFlags();
+  ArgParser& p = *parser;
   if (!p.parse(argc, argv)) return 0;
   p.checkOutputs();
 

@@ -16,26 +16,32 @@
 
 namespace sky::ref::tools {
 
-int runSlabCommand(int argc, char** argv) {
-  ArgParser p("sky-ref slab",
+std::unique_ptr<ArgParser> makeSlabFlags() {
+  auto p = std::make_unique<ArgParser>("sky-ref slab",
               "--tau T --albedo W --phase iso|rayleigh|hg|cs [--g G] --mu0 M [--samples N] [--seed S] [--mu LIST]\n"
               "       [--max-orders N] [--threads N] [--out FILE]",
               "Path-traced homogeneous slab (tau = inf: semi-infinite) lit by a collimated beam. Prints CSV\n"
               "quantity,value,std_error: reflectance, diffuse and direct transmittance (fractions of the\n"
               "incident flux mu0 F) and, for each mu of --mu, the azimuthally averaged reflected and\n"
               "transmitted intensities I / (mu0 F) in sr^-1.");
-  p.addNumber("--tau", "T", {0, INFINITY}, "optical thickness, >= 0 or inf (semi-infinite)");
-  p.addNumber("--albedo", "W", {0, 1}, "single-scattering albedo, [0, 1]");
-  p.addChoice("--phase", {"iso", "rayleigh", "hg", "cs"}, "phase function");
-  p.addNumber("--g", "G", {-0.999999, 0.999999}, "asymmetry for hg and cs, (-1, 1)");
-  p.addNumber("--mu0", "M", {1e-6, 1}, "cosine of the incidence angle, (0, 1]");
-  p.addInteger("--samples", "N", 1, 1000000000000000LL, "paths, [1, 1e15]", "1000000");
-  p.addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
-  p.addNumbers("--mu", "LIST", {1e-6, 1}, "comma-separated cosines of the outgoing directions, (0, 1]");
-  p.addInteger("--max-orders", "N", 1, 1000000000, "scattering orders at most, [1, 1e9]", "no limit");
-  p.addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
-  p.addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
+  p->addNumber("--tau", "T", {0, INFINITY}, "optical thickness, >= 0 or inf (semi-infinite)");
+  p->addNumber("--albedo", "W", {0, 1}, "single-scattering albedo, [0, 1]");
+  p->addChoice("--phase", {"iso", "rayleigh", "hg", "cs"}, "phase function");
+  p->addNumber("--g", "G", {-0.999999, 0.999999}, "asymmetry for hg and cs, (-1, 1)");
+  p->addNumber("--mu0", "M", {1e-6, 1}, "cosine of the incidence angle, (0, 1]");
+  p->addInteger("--samples", "N", 1, 1000000000000000LL, "paths, [1, 1e15]", "1000000");
+  p->addInteger("--seed", "S", 0, 9000000000000000LL, "random seed, [0, 9e15]", "1");
+  p->addNumbers("--mu", "LIST", {1e-6, 1}, "comma-separated cosines of the outgoing directions, (0, 1]");
+  p->addInteger("--max-orders", "N", 1, 1000000000, "scattering orders at most, [1, 1e9]", "no limit");
+  p->addInteger("--threads", "N", 1, 256, "worker threads, [1, 256]", "all cores");
+  p->addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
               true);
+  return p;
+}
+
+int runSlabCommand(int argc, char** argv) {
+  const std::unique_ptr<ArgParser> parser = makeSlabFlags();
+  ArgParser& p = *parser;
   if (!p.parse(argc, argv)) return 0;
   for (const char* f : {"--tau", "--albedo", "--mu0", "--phase"}) {
     if (!p.has(f)) throw UsageError(std::string(f) + " is required (see --help)");

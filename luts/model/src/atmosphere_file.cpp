@@ -1,5 +1,6 @@
 #include "sky/model/atmosphere_file.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <initializer_list>
@@ -237,8 +238,19 @@ PhaseFunction parsePhase(const json& j, const std::string& field) {
   return p;
 }
 
+// An inline table, wavelengths increasing (the reader requires it; the channel order 680, 550,
+// 440 is not), each wavelength once.
 json spectrumToJson(const Spectrum& s, const std::vector<double>& wl) {
-  return json{{"values", {{"wavelengths_nm", wl}, {"values", s}}}};
+  std::vector<std::pair<double, double>> samples;
+  for (size_t i = 0; i < wl.size() && i < s.size(); ++i) samples.emplace_back(wl[i], s[i]);
+  std::sort(samples.begin(), samples.end());
+  std::vector<double> w, v;
+  for (const auto& [l, x] : samples) {
+    if (!w.empty() && w.back() == l) continue;
+    w.push_back(l);
+    v.push_back(x);
+  }
+  return json{{"values", {{"wavelengths_nm", w}, {"values", v}}}};
 }
 
 json densityToJson(const DensityProfile& p) {
