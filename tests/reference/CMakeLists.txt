@@ -32,13 +32,13 @@ sky_ref_cli_test(cli_radiance_single_scattering
   radiance --sun-zenith 30 --view-zenith 60 --view-azimuth 90 --orders 1 --quiet)
 sky_ref_cli_fails(cli_unknown_flag "unknown flag '--colour'" radiance --colour red)
 sky_ref_cli_fails(cli_missing_value "--altitude needs a value" radiance --sun-zenith 10 --view-zenith 0 --altitude)
-sky_ref_cli_fails(cli_zenith_range "--sun-zenith must be in \\[0, 180\\], got 200" radiance --sun-zenith 200 --view-zenith 0)
-sky_ref_cli_fails(cli_view_zenith_range "--view-zenith must be in \\[0, 180\\]" radiance --sun-zenith 10 --view-zenith -5)
+sky_ref_cli_fails(cli_zenith_range "--sun-zenith must be a number in \\[0, 180\\] \\(got 200\\)" radiance --sun-zenith 200 --view-zenith 0)
+sky_ref_cli_fails(cli_view_zenith_range "--view-zenith must be a number in \\[0, 180\\]" radiance --sun-zenith 10 --view-zenith -5)
 sky_ref_cli_fails(cli_unknown_preset "unknown preset 'venus' \\(allowed: clear-sky-2016, earth" radiance --preset venus --sun-zenith 10 --view-zenith 0)
 sky_ref_cli_fails(cli_wavelength_range "--wavelengths.*allowed 360..830 nm" radiance --wavelengths 300,550 --sun-zenith 10 --view-zenith 0 --orders 1)
 sky_ref_cli_fails(cli_orders_range "--orders must be an integer in \\[1, 1000\\] or all" radiance --orders 0 --sun-zenith 10 --view-zenith 0)
 sky_ref_cli_fails(cli_method_choice "--method must be one of orders\\|pathtrace" radiance --method guess --sun-zenith 10 --view-zenith 0)
-sky_ref_cli_fails(cli_negative_altitude "--altitude must be in \\[0, 1e\\+09\\]" irradiance --altitude -1 --sun-zenith 10)
+sky_ref_cli_fails(cli_negative_altitude "--altitude must be a number in \\[0, 1e\\+09\\]" irradiance --altitude -1 --sun-zenith 10)
 sky_ref_cli_fails(cli_negative_coefficient "components\\[0\\].sigma_s must be in \\[0, 1\\] m\\^-1 \\(got -1e-06 at 680 nm\\)" radiance
   --atmosphere ${CMAKE_CURRENT_SOURCE_DIR}/data/negative_sigma.json --sun-zenith 10 --view-zenith 0 --orders 1)
 sky_ref_cli_fails(cli_bad_g "components\\[0\\].phase.g must be in \\[-0.9999, 0.9999\\] \\(got 1.2\\)" radiance
