@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     a = sky::model::atmosphereFromJsonText(text, wl, "fuzz.json");
   } catch (const std::invalid_argument& e) {
-    sky::fuzz::checkMessage(e.what());
+    sky::fuzz::checkMessage(e.what(), text);
     return 0;
   }
   sky::model::validateAtmosphere(a);

@@ -67,7 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (data[0] % 6 == 0 && !flags->has("--scene")) sky::render::sceneFromFlags(*flags);
 #endif
   } catch (const std::invalid_argument& e) {
-    sky::fuzz::checkMessage(e.what());
+    sky::fuzz::checkMessage(e.what(), std::string(reinterpret_cast<const char*>(data), size));
   }
   return 0;
 }

@@ -47,7 +47,7 @@ const json& object(const json& j, const std::string& path, std::initializer_list
       known = known || k == a;
       list += (list.empty() ? "" : ", ") + std::string(a);
     }
-    if (!known) fail("unknown field " + join(path.empty() ? "atmosphere" : path, k) + " (allowed: " + list + ")");
+    if (!known) fail("unknown field " + join(path.empty() ? "atmosphere" : path, printableKey(k)) + " (allowed: " + list + ")");
   }
   return j;
 }

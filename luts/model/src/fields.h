@@ -214,7 +214,7 @@ void readAll(const Table<T>& table, T& o, const Json& j, const std::string& path
     (void)v;
     bool known = false;
     for (const Field<T>& f : table) known = known || f.key == k;
-    if (!known) fail("unknown field " + join(path.empty() ? "scene" : path, k));
+    if (!known) fail("unknown field " + join(path.empty() ? "scene" : path, printableKey(k)));
   }
   for (const Field<T>& f : table) {
     const auto it = j.find(f.key);

@@ -76,7 +76,7 @@ class PathTrackingSax {
       if (f.array) {
         p += "[" + std::to_string(f.index) + "]";
       } else if (f.has_key) {
-        p += (p.empty() ? "" : ".") + f.key;
+        p += (p.empty() ? "" : ".") + printableKey(f.key);
       }
     }
     return p;
@@ -192,6 +192,28 @@ std::string readInputFile(const std::string& what, const std::string& path) {
   }
   if (std::ferror(f.get())) fail(name + ": cannot read (" + std::strerror(errno) + ")");
   return text;
+}
+
+std::string printableKey(const std::string& key) {
+  std::string out;
+  for (const char c : key) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 std::string jsonValueText(const Json& j) {

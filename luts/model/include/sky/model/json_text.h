@@ -31,4 +31,8 @@ std::string readInputFile(const std::string& what, const std::string& path);
 // A value as it appears in a message: compact JSON, cut to about 60 characters.
 std::string jsonValueText(const nlohmann::json& j);
 
+// A key of the file as it appears in a message: control characters (a decoded "\n" in a key)
+// written as \n, \r, \t or \xNN, so a message stays one line.
+std::string printableKey(const std::string& key);
+
 }  // namespace sky::model
