@@ -1,5 +1,5 @@
-# Fuzz harnesses (README "Fuzzing"): the scene reader, the atmosphere reader and the tools' flag
-# parser. With SKY_FUZZ (clang, SKY_SANITIZE) they are libFuzzer executables; otherwise the same
+# Fuzz harnesses (docs/robustness.md, "Fuzzing"): the scene reader, the atmosphere reader and the
+# tools' flag parser. With SKY_FUZZ (clang, SKY_SANITIZE) they are libFuzzer executables; otherwise the same
 # harnesses get a replay main. Either way ctest runs every input of the corpus once (seeds from
 # demo/scenes and luts/atmospheres, and under corpus/ every input that once failed): label fast.
 set(SKY_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
