@@ -36,10 +36,11 @@ struct Thresholds {
 // Test quality (8x4, multiple scattering 8x8), measured (marched irradiance): ground row median
 // 3.5%, max 6.9%; all rows median 4.8%, p95 6.4%, max 6.9%.
 constexpr Thresholds kTestQuality{0.045, 0.087, 0.060, 0.080, 0.087, 4.2e-3};
-// Default quality (64x16, multiple scattering 32x32): measured with the SH irradiance only
-// (ground row median 3.3%, max 170%; all rows median 56%, max 1051%); not re-measured with the
-// marched irradiance (a 13-minute bake), so these bounds are the SH ones, known loose.
-constexpr Thresholds kDefaultQuality{0.041, 2.1, 0.70, 5.4, 13.1, 4.1e-3};
+// Default quality (64x16, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, a bake of
+// 13 min on 2 idle cores), measured (marched irradiance, EGL, 2026-12-18): ground row median
+// 2.4%, max 51% (the twilight texels, mu_s < 0); all rows median 5.4%, p95 7.3%, max 51%; night
+// 2.9e-5 of the largest E. Bounds: the measurement + 25%.
+constexpr Thresholds kDefaultQuality{0.030, 0.64, 0.067, 0.091, 0.64, 3.7e-5};
 
 TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
   const LutTestSpec spec = lutTestSpec();
