@@ -10,6 +10,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "sky/model/output_file.h"
+
 namespace sky::golden {
 namespace {
 
@@ -40,16 +42,12 @@ double maxAbs(const Image& img) {
   return m;
 }
 
-// Through a temporary name in the same directory (same extension: OpenImageIO picks the format
-// from it), then renamed: the file is complete or absent.
+// Through the model's output file: a locked temporary beside the target (its extension last, as
+// OpenImageIO picks the format from it), renamed into place, so the file is complete or absent.
 void writeOrThrow(const OIIO::ImageBuf& buf, const std::string& path, OIIO::TypeDesc type) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path tmp = p.parent_path() / (p.stem().string() + ".partial" + p.extension().string());
-  if (!buf.write(tmp.string(), type)) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error(path + ": " + buf.geterror());
-  }
-  std::filesystem::rename(tmp, p);
+  model::OutputFile out("golden", path);
+  if (!buf.write(out.tempPath(), type)) throw std::runtime_error(path + ": " + buf.geterror());
+  out.commit();
 }
 
 }  // namespace

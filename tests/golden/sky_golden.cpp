@@ -29,6 +29,7 @@
 #include "golden_render.h"
 #include "golden_set.h"
 #include "sky/context.h"
+#include "sky/model/output_file.h"
 
 namespace sky::golden {
 namespace {
@@ -72,15 +73,9 @@ nlohmann::json readManifest(const GoldenSet& set) {
   return nlohmann::json::parse(in);
 }
 
-// Written to a temporary file in the same directory, then renamed: complete or not at all.
+// Complete or not at all (sky/model/output_file.h).
 void writeManifest(const GoldenSet& set, const nlohmann::json& m) {
-  const std::string path = manifestPath(set), tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << m.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  model::writeOutputFile("manifest", manifestPath(set), m.dump(2) + "\n");
 }
 
 std::string utcNow() {
@@ -262,12 +257,11 @@ int sensitivity(const GoldenSet& set, const Options& o, Context& ctx) {
     table.push_back(row);
   }
   if (!o.out.empty()) {
-    std::ofstream out(o.out);
-    out << nlohmann::json{{"backend", o.backend}, {"commit", gitCommit(set.dir)}, {"utc", utcNow()},
-                          {"bisection_steps", o.steps}, {"rows", table}}
-               .dump(2)
-        << "\n";
-    if (!out) throw std::runtime_error("cannot write " + o.out);
+    model::writeOutputFile("--out", o.out,
+                           nlohmann::json{{"backend", o.backend}, {"commit", gitCommit(set.dir)}, {"utc", utcNow()},
+                                          {"bisection_steps", o.steps}, {"rows", table}}
+                                   .dump(2) +
+                               "\n");
   }
   return 0;
 }
@@ -304,6 +298,7 @@ int main(int argc, char** argv) {
   try {
     const GoldenSet set = loadGoldenSet(o.set_dir);
     if (!o.scenes.empty()) selected(set, o);  // unknown names fail before a context is made
+    if (!o.out.empty()) sky::model::checkOutputPath("--out", o.out);  // before the hour-long search
     const std::unique_ptr<sky::Context> ctx = sky::createOffscreenContext(sky::parseBackend(o.backend));
     if (*check_cmd) return check(set, o, *ctx);
     if (*update_cmd) return update(set, o, *ctx);
