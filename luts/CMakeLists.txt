@@ -46,11 +46,14 @@ target_include_directories(sky_ref_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tool
 target_link_libraries(sky_ref_tools PUBLIC sky_ref sky_cli PRIVATE sky_warnings)
 add_executable(sky-ref tools/main.cpp)
 target_link_libraries(sky-ref PRIVATE sky_ref_tools sky_warnings)
-# sky-ref strategies: its default cloud scene and the gnuplot script of its plots.
+# sky-ref strategies: its default cloud scene and the gnuplot script of its plots, compiled in
+# (an installed sky-ref reads no source tree).
+sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/strategies_files.cpp FUNCTION sky::ref::embeddedStrategyFiles
+  BASE ${PROJECT_SOURCE_DIR} FILES ${PROJECT_SOURCE_DIR}/demo/scenes/clouds.json
+  ${PROJECT_SOURCE_DIR}/tests/bench/plot_strategies.gp)
+target_sources(sky_ref_tools PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/strategies_files.cpp)
 find_program(SKY_REF_GNUPLOT_EXECUTABLE gnuplot)
 if(NOT SKY_REF_GNUPLOT_EXECUTABLE)
   set(SKY_REF_GNUPLOT_EXECUTABLE gnuplot)
 endif()
-target_compile_definitions(sky_ref_tools PRIVATE SKY_REF_DEMO_CLOUD_SCENE="${PROJECT_SOURCE_DIR}/demo/scenes/clouds.json"
-  SKY_REF_PLOT_STRATEGIES="${PROJECT_SOURCE_DIR}/tests/bench/plot_strategies.gp"
-  SKY_REF_GNUPLOT="${SKY_REF_GNUPLOT_EXECUTABLE}")
+target_compile_definitions(sky_ref_tools PRIVATE SKY_REF_GNUPLOT="${SKY_REF_GNUPLOT_EXECUTABLE}")

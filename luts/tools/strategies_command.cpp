@@ -11,9 +11,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "args.h"
@@ -22,9 +24,15 @@
 #include "reference/cloud_scene.h"
 #include "reference/strategy_runner.h"
 #include "reference/strategy_storage.h"
+#include "sky/model/embedded_file.h"
 #include "sky/model/json_text.h"
 #include "sky/model/output_file.h"
 #include "sky/scene.h"
+
+namespace sky::ref {
+// demo/scenes/clouds.json and tests/bench/plot_strategies.gp (luts/CMakeLists.txt).
+std::span<const sky::model::EmbeddedFile> embeddedStrategyFiles();
+}  // namespace sky::ref
 
 namespace sky::ref::tools {
 
@@ -61,21 +69,40 @@ void refuseQuote(const std::string& flag, const std::string& path) {
 }
 
 // gnuplot writes the PNG into the output's locked temporary (sky/model/output_file.h), which is
-// then renamed onto DIR/strategies_SCENE.png.
+// then renamed onto DIR/strategies_SCENE.png. The script (tests/bench/plot_strategies.gp,
+// compiled in) goes to gnuplot's standard input, read as the file /dev/stdin (as "-" gnuplot
+// would read it line by line, interactively, and refuse its multi-line blocks).
 void plotScene(const std::string& csv, const std::string& scene, const std::string& png) {
   sky::model::OutputFile out("--plot-dir", png);
   refuseQuote("--plot-dir", out.tempPath());
   const std::string vars = "csv='" + csv + "'; scene='" + scene + "'; png='" + out.tempPath() + "'";
+  const std::string_view script = *sky::model::findEmbedded(embeddedStrategyFiles(), "tests/bench/plot_strategies.gp");
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("--plot-dir: pipe failed");
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("--plot-dir: fork failed");
   if (pid == 0) {
-    const char* argv[] = {SKY_REF_GNUPLOT, "-e", vars.c_str(), SKY_REF_PLOT_STRATEGIES, nullptr};
+    ::dup2(fds[0], STDIN_FILENO);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    const char* argv[] = {SKY_REF_GNUPLOT, "-e", vars.c_str(), "/dev/stdin", nullptr};
     ::execvp(argv[0], const_cast<char* const*>(argv));
     std::fprintf(stderr, "sky-ref strategies: cannot run %s (Debian: apt-get install gnuplot-nox)\n", SKY_REF_GNUPLOT);
     ::_exit(127);
   }
+  ::close(fds[0]);
+  bool written = true;
+  for (size_t done = 0; done < script.size();) {
+    const ssize_t n = ::write(fds[1], script.data() + done, script.size() - done);
+    if (n <= 0) {
+      written = false;  // gnuplot exited early; its status says why
+      break;
+    }
+    done += static_cast<size_t>(n);
+  }
+  ::close(fds[1]);
   int status = 0;
-  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !written)
     throw std::runtime_error("--plot-dir: gnuplot failed for " + png);
   out.commit();
 }
@@ -142,7 +169,7 @@ int runStrategiesCommand(int argc, char** argv) {
   p.addNumber("--max-seconds", "S", {0.1, 1e5}, "CPU seconds per run before a strategy stops climbing, [0.1, 1e5]", "60");
   p.addInteger("--truth-paths", "N", 1000, 1000000000LL, "paths of the cloud / grid / points truths, [1000, 1e9]",
                "2000000 (--quick: 100000)");
-  p.addText("--cloud-scene", "FILE", "scene file whose clouds the cloud scenes use", SKY_REF_DEMO_CLOUD_SCENE);
+  p.addText("--cloud-scene", "FILE", "scene file whose clouds the cloud scenes use", "demo/scenes/clouds.json, compiled in");
   p.addText("--truth-cache", "FILE.tsv",
             "reuse the cloud / grid / points truths kept there (same scene and --truth-paths), add the ones computed");
   p.addToggle("--quick", "small noise volumes, coarse column and orders grids, 2 levels: a smoke run");
@@ -189,11 +216,17 @@ int runStrategiesCommand(int argc, char** argv) {
   CloudSceneSpec cs;
   const bool cloudy = wants("cloud") || wants("grid") || wants("points") || p.has("--storage");
   if (cloudy) {
-    const std::string file = p.text("--cloud-scene", SKY_REF_DEMO_CLOUD_SCENE);
-    // Readable as --cloud-scene first (the scene reader would name it --scene); then the
-    // reader's messages name the file and the field.
-    sky::model::readInputFile("--cloud-scene", file);
-    const sky::Scene scene = sky::loadSceneFile(file);
+    // A given file must be readable as --cloud-scene (the scene reader would name it --scene);
+    // then the reader's messages name the file and the field. Without the flag: the demo's
+    // clouds.json as compiled in.
+    const std::string file = p.has("--cloud-scene") ? p.text("--cloud-scene") : "demo/scenes/clouds.json (compiled in)";
+    sky::Scene scene;
+    if (p.has("--cloud-scene")) {
+      sky::model::readInputFile("--cloud-scene", file);
+      scene = sky::loadSceneFile(file);
+    } else {
+      scene = sky::sceneFromJson(std::string(*sky::model::findEmbedded(embeddedStrategyFiles(), "demo/scenes/clouds.json")), file);
+    }
     try {
       const Atmosphere atm = atmosphereFromScene(scene);
       cs.params = cloudParamsFromScene(scene, atm.bottom_radius_m);

@@ -23,8 +23,13 @@ foreach(backend egl osmesa)
     set_tests_properties(golden.${backend}.${scene} PROPERTIES LABELS "fast;golden" TIMEOUT 300)
   endforeach()
 endforeach()
-# Both backends are llvmpipe here and render the same bits; the mutations run on one.
-add_test(NAME golden.mutations COMMAND sky-golden mutations --set ${SKY_GOLDEN_DIR} --backend egl)
+# Both backends are llvmpipe here and render the same bits; the mutations run on one, in the
+# default suite on six cases that take every perturbation (the sky, the clouds from outside and
+# inside, twilight, orbit, the host composite: 2.2 of the 5.6 minutes all 15 take); the
+# sensitivity search (slow) runs all 15 and reports the smallest amount each detects.
+add_test(NAME golden.mutations COMMAND sky-golden mutations --set ${SKY_GOLDEN_DIR} --backend egl
+  --scene sky_default --scene clouds_fragment --scene inside_cloud --scene twilight_deep --scene orbit
+  --scene host_composite)
 set_tests_properties(golden.mutations PROPERTIES LABELS "golden" TIMEOUT 1200)
 add_test(NAME golden.sensitivity COMMAND sky-golden sensitivity --set ${SKY_GOLDEN_DIR} --backend egl
   --out ${CMAKE_BINARY_DIR}/golden-sensitivity.json)
