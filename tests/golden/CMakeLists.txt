@@ -25,7 +25,7 @@ foreach(backend egl osmesa)
 endforeach()
 # Both backends are llvmpipe here and render the same bits; the mutations run on one, in the
 # default suite on six cases that take every perturbation (the sky, the clouds from outside and
-# inside, twilight, orbit, the host composite: 2.2 of the 5.6 minutes all 15 take); the
+# inside, twilight, orbit, the host composite: 42 s in a clean CI run; all 15 took 5.6 min at load 10); the
 # sensitivity search (slow) runs all 15 and reports the smallest amount each detects.
 add_test(NAME golden.mutations COMMAND sky-golden mutations --set ${SKY_GOLDEN_DIR} --backend egl
   --scene sky_default --scene clouds_fragment --scene inside_cloud --scene twilight_deep --scene orbit
