@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -91,6 +92,8 @@ void plotScene(const std::string& csv, const std::string& scene, const std::stri
     ::_exit(127);
   }
   ::close(fds[0]);
+  // A gnuplot that exits early must give a failed write, not a SIGPIPE that ends sky-ref.
+  const auto previous_sigpipe = std::signal(SIGPIPE, SIG_IGN);
   bool written = true;
   for (size_t done = 0; done < script.size();) {
     const ssize_t n = ::write(fds[1], script.data() + done, script.size() - done);
@@ -101,6 +104,7 @@ void plotScene(const std::string& csv, const std::string& scene, const std::stri
     done += static_cast<size_t>(n);
   }
   ::close(fds[1]);
+  std::signal(SIGPIPE, previous_sigpipe);
   int status = 0;
   if (::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !written)
     throw std::runtime_error("--plot-dir: gnuplot failed for " + png);
