@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Tiers are ctest labels: fast (every change), slow (hours); the default suite is -LE slow.
+# gtest_discover_tests splits a label list into separate arguments ("a;b" gives the label a and
+# drops b), so discovered tests carry one label whose parts are joined by '-' ("model-fast"):
+# ctest -L takes a regular expression, so -L fast and -L model both select it.
 add_subdirectory(model)
 add_subdirectory(reference)
+add_subdirectory(fuzz)
 if(SKY_BUILD_GL)
   add_subdirectory(engine)
   add_subdirectory(support)

@@ -4,4 +4,4 @@ file(GLOB SKY_ENGINE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 add_executable(sky_engine_unit_tests ${SKY_ENGINE_UNIT_TESTS})
 target_include_directories(sky_engine_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(sky_engine_unit_tests PRIVATE sky::engine sky_ref sky_glad sky_warnings GTest::gtest_main)
-gtest_discover_tests(sky_engine_unit_tests PROPERTIES LABELS "engine;fast" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sky_engine_unit_tests PROPERTIES LABELS "engine-fast" DISCOVERY_TIMEOUT 60)
