@@ -78,17 +78,23 @@ LUT_FN vec2 sunTransmittanceRMuSFromUv(Number Rg, Number Rt, Number alpha, vec2 
 }
 
 // Multiple-scattering and irradiance LUTs: altitude linear in [0, Rt - Rg]; the sun relative to
-// the horizon seen from the point (mu_h = -sqrt(1 - (Rg / r)^2), the cosine of its zenith angle):
-//   x in [0.5, 1] (sun above that horizon): mu_s = mu_h + (1 - mu_h) u^2, u = 2x - 1, so texels
-//     crowd where the sun sets, as the sqrt map of mu_s did for the ground;
-//   x in [0, 0.5) (sun below it, the point in the planet's shadow): the sun's depth below the
-//     horizon, linear, delta = (1 - 2x) kTwilightDepth, clamped there (beyond it the field is
+// the horizon seen from the point (mu_h = -sqrt(1 - (Rg / r)^2), the cosine of its zenith angle),
+// in two pieces that meet at the unit coordinate x_b (lutHorizonSplit):
+//   x in [x_b, 1] (sun above that horizon): mu_s = mu_h + (1 - mu_h) u^2, u = (x - x_b) / (1 - x_b),
+//     so texels crowd where the sun sets, as the sqrt map of mu_s did for the ground;
+//   x in [0, x_b) (sun below it, the point in the planet's shadow): the sun's depth below the
+//     horizon, linear, delta = (1 - x / x_b) kTwilightDepth, clamped there (beyond it the field is
 //     < 1e-8 of noon).
 // In the shadow the field falls by about e per degree of depth; measuring the depth from the
-// point's own horizon keeps the shadow's edge (x = 0.5) at the same texel for every altitude
-// (with one mu_s axis for all altitudes it moved from mu_s = 0 at the ground to -0.14 at 60 km,
-// across texels), and the shadow side gets half the texels (a sqrt map of mu_s spent 2.3 deg per
-// texel there and overestimated the sky at sun zenith 96-108 deg by 20-280% median).
+// point's own horizon keeps the shadow's edge at the same texel for every altitude (with one
+// mu_s axis for all altitudes it moved from mu_s = 0 at the ground to -0.14 at 60 km, across
+// texels), and the shadow side gets half the texels (a sqrt map of mu_s spent 2.3 deg per texel
+// there and overestimated the sky at sun zenith 96-108 deg by 20-280% median).
+// x_b = floor(n / 2) / (n - 1) puts a texel centre exactly on the horizon for any width n. The
+// map has a kink there (depth and u^2 pieces), so bilinear filtering between a texel on each
+// side mixes values that the two pieces place at unequal distances from the horizon: with the
+// kink between two centres (x_b = 0.5, n even) the ground's irradiance at sun zenith 90 deg came
+// out 6% low and the sky seen from the ground 6.4% median off (docs/atmosphere.md).
 // The depth is evaluated from sin(delta) = mu_h sqrt(1 - mu_s^2) - sqrt(1 - mu_h^2) mu_s, not as a
 // difference of asin's (float asin/acos near the horizon err by ~1e-4 rad).
 const Number kTwilightDepth = 0.41887902047863906;  // 24 deg
@@ -96,29 +102,32 @@ LUT_FN Number lutHorizonMu(Number Rg, Number h) {
   const Number r = Rg + max(h, 0.0);
   return -sqrt(max(h, 0.0) * (r + Rg)) / r;
 }
-LUT_FN Number unitFromHMuS(Number Rg, Number h, Number mu_s) {
+LUT_FN Number lutHorizonSplit(Number n) { return floor(0.5 * n) / (n - 1.0); }
+LUT_FN Number unitFromHMuS(Number Rg, Number h, Number mu_s, Number n) {
   const Number mu_h = lutHorizonMu(Rg, h);
+  const Number x_b = lutHorizonSplit(n);
   const Number m = clamp(mu_s, -1.0, 1.0);
-  if (m >= mu_h) return 0.5 + 0.5 * sqrt(clamp((m - mu_h) / (1.0 - mu_h), 0.0, 1.0));
+  if (m >= mu_h) return x_b + (1.0 - x_b) * sqrt(clamp((m - mu_h) / (1.0 - mu_h), 0.0, 1.0));
   const Number sin_delta = mu_h * sqrt(max(1.0 - m * m, 0.0)) - sqrt(max(1.0 - mu_h * mu_h, 0.0)) * m;
-  return 0.5 - 0.5 * min(asin(clamp(sin_delta, 0.0, 1.0)) / kTwilightDepth, 1.0);
+  return x_b * (1.0 - min(asin(clamp(sin_delta, 0.0, 1.0)) / kTwilightDepth, 1.0));
 }
-LUT_FN Number muSFromHUnit(Number Rg, Number h, Number x) {
+LUT_FN Number muSFromHUnit(Number Rg, Number h, Number x, Number n) {
   const Number mu_h = lutHorizonMu(Rg, h);
-  if (x >= 0.5) {
-    const Number u = 2.0 * x - 1.0;
+  const Number x_b = lutHorizonSplit(n);
+  if (x >= x_b) {
+    const Number u = (x - x_b) / (1.0 - x_b);
     return min(mu_h + (1.0 - mu_h) * u * u, 1.0);
   }
-  const Number delta = (1.0 - 2.0 * x) * kTwilightDepth;  // mu_s = cos(theta_h + delta)
+  const Number delta = (1.0 - x / x_b) * kTwilightDepth;  // mu_s = cos(theta_h + delta)
   return mu_h * cos(delta) - sqrt(max(1.0 - mu_h * mu_h, 0.0)) * sin(delta);
 }
 LUT_FN vec2 multipleScatteringUvFromHMuS(Number Rg, Number Rt, Number h, Number mu_s, vec2 size) {
-  return vec2(texelCoordFromUnit(unitFromHMuS(Rg, h, mu_s), size.x),
+  return vec2(texelCoordFromUnit(unitFromHMuS(Rg, h, mu_s, size.x), size.x),
               texelCoordFromUnit(clamp(h / (Rt - Rg), 0.0, 1.0), size.y));
 }
 LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
   const Number h = unitFromTexelCoord(uv.y, size.y) * (Rt - Rg);
-  return vec2(h, muSFromHUnit(Rg, h, unitFromTexelCoord(uv.x, size.x)));
+  return vec2(h, muSFromHUnit(Rg, h, unitFromTexelCoord(uv.x, size.x), size.x));
 }
 
 // Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r: u = azimuth from the
