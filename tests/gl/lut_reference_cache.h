@@ -29,6 +29,7 @@
 #include <glad/gl.h>
 
 #include "sky/model/atmosphere_file.h"
+#include "sky/model/lut_mapping.h"
 #include "reference/irradiance_lut.h"
 #include "reference/lut_file.h"
 #include "reference/multiple_scattering_lut.h"
@@ -102,6 +103,23 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
       << " quad " << spec.ms_quadrature.cosines_per_side << "x" << spec.ms_quadrature.azimuths << "|irr "
       << q.irradiance_width << "x" << q.irradiance_height << "|sky " << q.sky_view_width << "x" << q.sky_view_height;
   for (const SkyViewCase& c : spec.sky_views) key << ";" << c.altitude_m << "," << c.sun_zenith_deg;
+  // The texels' coordinates through the LUT maps (lut_mapping.glsl) are part of the key too, so a
+  // change of a map re-bakes instead of comparing the GPU's texels with stale positions.
+  const double Rg = atm.bottom_radius_m, Rt = atm.top_radius_m;
+  auto mapPrint = [&](int w, int h, bool transmittance) {
+    double sum = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const model::lut::vec2 uv{(x + 0.5) / w, (y + 0.5) / h}, size{w, h};
+        const model::lut::vec2 p = transmittance ? model::lut::transmittanceRMuFromUv(Rg, Rt, uv, size)
+                                                 : model::lut::multipleScatteringHMuSFromUv(Rg, Rt, uv, size);
+        sum += p.x * 1e-6 + p.y * (x + 1);
+      }
+    return sum;
+  };
+  key << "|maps " << mapPrint(q.multiple_scattering_size, q.multiple_scattering_size, false) << ","
+      << mapPrint(q.irradiance_width, q.irradiance_height, false) << ","
+      << mapPrint(q.transmittance_width, q.transmittance_height, true);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(lutCacheHash(key.str())));
   const std::filesystem::path dir(SKY_REFERENCE_CACHE_DIR);

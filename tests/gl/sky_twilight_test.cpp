@@ -110,18 +110,18 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
   print("sun zenith 90-102 (target 2 / 6 / 12%)", a);
   print("sun zenith 102-108 (target 5 / 15% median / p95)", b);
   // Measured 2026-12-18 (EGL and OSMesa, both llvmpipe, identical to the printed digits;
-  // docs/atmosphere.md): 90-102 deg median 1.78%, p95 8.79%, max 39.6%; 102-108 deg median 2.95%,
-  // p95 15.9%, max 35.3%. Targets met: both medians; missed: 90-102 p95 and max (the ground seen
-  // from 1 km near the horizon, 10-35% high, and the ground at 0 m, 6-9% low), 102-108 p95 by a
-  // hair. Bounds: measured x 1.25 (margin for other drivers' float order and transcendental
-  // functions; the two backends here agree exactly).
+  // docs/atmosphere.md): 90-102 deg median 1.51%, p95 8.93%, max 39.1%; 102-108 deg median 3.14%,
+  // p95 15.7%, max 34.7%. Targets met: both medians; missed: 90-102 p95 and max (the ground seen
+  // from 1 km near the horizon, 10-39% high at sun 93-102, and the view from 0 m at sun 96, median
+  // 6.5%, mean -3.3 / -2.1 / -0.6% per channel), 102-108 p95 by 0.7 points. Bounds: measured x 1.25 (margin for other drivers' float
+  // order and transcendental functions; the two backends here agree exactly).
   constexpr double kMargin = 1.25;
-  EXPECT_LT(a.median, kMargin * 0.0178);
-  EXPECT_LT(a.p95, kMargin * 0.0879);
-  EXPECT_LT(a.max, kMargin * 0.396);
-  EXPECT_LT(b.median, kMargin * 0.0295);
-  EXPECT_LT(b.p95, kMargin * 0.159);
-  EXPECT_LT(b.max, kMargin * 0.353);
+  EXPECT_LT(a.median, kMargin * 0.0151);
+  EXPECT_LT(a.p95, kMargin * 0.0893);
+  EXPECT_LT(a.max, kMargin * 0.391);
+  EXPECT_LT(b.median, kMargin * 0.0314);
+  EXPECT_LT(b.p95, kMargin * 0.157);
+  EXPECT_LT(b.max, kMargin * 0.347);
 }
 
 TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
