@@ -33,13 +33,18 @@ class IrradianceLutTest : public GlTest {};
 struct Thresholds {
   double ground_median, ground_max, median, p95, max, night_abs;
 };
-// Test quality (8x4, multiple scattering 8x8), measured (marched irradiance): ground row median
-// 3.5%, max 6.9%; all rows median 4.8%, p95 6.4%, max 6.9%.
-constexpr Thresholds kTestQuality{0.045, 0.087, 0.060, 0.080, 0.087, 4.2e-3};
+// Test quality (8x4, multiple scattering 8x8), measured 2026-12-18 (EGL, marched irradiance, the
+// mu_s map with a texel centre on the horizon, lutHorizonSplit): ground row median 3.3%, max
+// 19.4%; all rows median 0.93%, p95 11.2%, max 19.4%. The max is the ground texel with the sun
+// 6 deg below the horizon (E 1/200 of its value at the horizon), which this map samples and the
+// previous one (6.9% max) did not: the 8x8 multiple-scattering LUT has one texel per 6 deg in the
+// shadow there. Bounds: the measurement + 25%.
+constexpr Thresholds kTestQuality{0.042, 0.243, 0.012, 0.14, 0.243, 4.2e-3};
 // Default quality (64x16, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, a bake of
-// 13 min on 2 idle cores), measured (marched irradiance, EGL, 2026-12-18): ground row median
-// 2.4%, max 51% (the twilight texels, mu_s < 0); all rows median 5.4%, p95 7.3%, max 51%; night
-// 2.9e-5 of the largest E. Bounds: the measurement + 25%.
+// 13 min on 2 idle cores), measured (marched irradiance, EGL, 2026-12-18) with the previous mu_s
+// map (one sqrt axis, 2ea8199-era LUTs): ground row median 2.4%, max 51% (the twilight texels,
+// mu_s < 0); all rows median 5.4%, p95 7.3%, max 51%; night 2.9e-5 of the largest E. Bounds: that
+// measurement + 25%; not re-measured with the current map (the run takes ~90 min on this machine).
 constexpr Thresholds kDefaultQuality{0.030, 0.64, 0.067, 0.091, 0.64, 3.7e-5};
 
 TEST_F(IrradianceLutTest, MatchesTheReferenceBakeTexelByTexel) {
