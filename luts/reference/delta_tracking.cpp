@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "grid_dda.h"
 #include "medium.h"
 
 namespace sky::ref {
@@ -176,85 +177,18 @@ void layerPieces(const TrackedComponent& c, const TrackRay& ray, double ta, doub
 void gridPieces(const TrackedComponent& c, const TrackRay& ray, double ta, double tb,
                 std::vector<MajorantPiece>& out) {
   const MajorantGrid& g = *c.grid;
-  // Clip [ta, tb] to the box (slab method).
   double t0 = ta, t1 = tb;
-  const double o[3] = {ray.o.x, ray.o.y, ray.o.z}, d[3] = {ray.d.x, ray.d.y, ray.d.z};
-  const double lo[3] = {g.lo.x, g.lo.y, g.lo.z}, hi[3] = {g.hi.x, g.hi.y, g.hi.z};
-  const double cs[3] = {g.cell.x, g.cell.y, g.cell.z};
+  if (!clipToBox(g.lo, g.hi, ray.o, ray.d, t0, t1)) return;
+  // The coarse cells from the entry point, the first one found a relative 1e-9 of the span past it.
+  const double h[3] = {g.cell.x, g.cell.y, g.cell.z};
   const int n[3] = {g.cx, g.cy, g.cz};
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0) {
-      if (o[a] < lo[a] || o[a] > hi[a]) return;
-      continue;
-    }
-    double u = (lo[a] - o[a]) / d[a], v = (hi[a] - o[a]) / d[a];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
+  GridDda dda(g.lo, h, n, ray.o, ray.d, t0, t1, t0 + 1e-9 * (t1 - t0));
+  GridCellSegment s;
+  while (dda.next(s)) {
+    const size_t idx = static_cast<size_t>((s.cell[2] * g.cy + s.cell[1]) * g.cx + s.cell[0]);
+    if (g.max[idx] > 0)
+      out.push_back(MajorantPiece::constant(s.t0, s.t1, g.max[idx], g.min[idx], g.max[idx] == g.min[idx]));
   }
-  if (!(t1 > t0)) return;
-  // Amanatides-Woo DDA over the coarse cells from the entry point.
-  int cell[3], step[3];
-  double t_next[3], t_delta[3];
-  const double tm = t0 + 1e-9 * (t1 - t0);
-  for (int a = 0; a < 3; ++a) {
-    const double x = o[a] + tm * d[a];
-    cell[a] = std::clamp(static_cast<int>(std::floor((x - lo[a]) / cs[a])), 0, n[a] - 1);
-    if (d[a] > 0) {
-      step[a] = 1;
-      t_next[a] = (lo[a] + (cell[a] + 1) * cs[a] - o[a]) / d[a];
-      t_delta[a] = cs[a] / d[a];
-    } else if (d[a] < 0) {
-      step[a] = -1;
-      t_next[a] = (lo[a] + cell[a] * cs[a] - o[a]) / d[a];
-      t_delta[a] = -cs[a] / d[a];
-    } else {
-      step[a] = 0;
-      t_next[a] = kInf;
-      t_delta[a] = kInf;
-    }
-  }
-  double t = t0;
-  while (t < t1) {
-    const int a = (t_next[0] < t_next[1]) ? (t_next[0] < t_next[2] ? 0 : 2)
-                                          : (t_next[1] < t_next[2] ? 1 : 2);
-    const double t_exit = std::min(t1, t_next[a]);
-    const size_t idx = static_cast<size_t>((cell[2] * g.cy + cell[1]) * g.cx + cell[0]);
-    if (t_exit > t && g.max[idx] > 0) {
-      MajorantPiece p;
-      p.t0 = t;
-      p.t1 = t_exit;
-      p.hi0 = g.max[idx];
-      p.lo0 = g.min[idx];
-      p.exact = g.max[idx] == g.min[idx];
-      out.push_back(p);
-    }
-    t = t_exit;
-    cell[a] += step[a];
-    if (cell[a] < 0 || cell[a] >= n[a]) break;
-    t_next[a] += t_delta[a];
-  }
-}
-
-// rho_env(t) = a exp(-c (t - t0)).
-double envelope(double a, double c, double t0, double t) { return c == 0 ? a : a * std::exp(-c * (t - t0)); }
-
-// Distance s >= 0 from `from` at which the optical depth of sigma * hi0 exp(-c (t - t0))
-// reaches lambda; +infinity if it never does (decreasing majorant with finite total).
-//   integral_from^{from+s} = (A / c)(1 - e^{-c s}),  A = sigma rho_hi(from)
-//   => s = -ln(1 - c lambda / A) / c  (series for |c lambda / A| small: s -> lambda / A).
-double invertMajorantDepth(double A, double c, double lambda) {
-  if (!(A > 0)) return kInf;
-  const double x = c * lambda / A;
-  if (std::abs(x) < 1e-8) return lambda / A * (1 + x * (0.5 + x / 3));
-  if (x >= 1) return kInf;
-  return -std::log1p(-x) / c;
-}
-
-// integral_t0^t1 a exp(-c (t - t0)) dt = a (1 - e^{-c L}) / c, written with expm1.
-double envelopeIntegral(double a, double c, double L) {
-  if (std::abs(c * L) < 1e-12) return a * L;
-  return -a * std::expm1(-c * L) / c;
 }
 
 }  // namespace
@@ -264,15 +198,9 @@ void majorantPieces(const TrackedComponent& c, const TrackRay& ray, double ta, d
   out.clear();
   if (!(tb > ta)) return;
   switch (c.profile->kind) {
-    case DensityProfile::Kind::Constant: {
-      MajorantPiece p;
-      p.t0 = ta;
-      p.t1 = tb;
-      p.hi0 = p.lo0 = 1;
-      p.exact = true;
-      out.push_back(p);
+    case DensityProfile::Kind::Constant:
+      out.push_back(MajorantPiece::constant(ta, tb, 1, 1, true));
       break;
-    }
     case DensityProfile::Kind::Exponential:
       exponentialPieces(c, ray, ta, tb, out);
       break;
@@ -296,18 +224,18 @@ double sampleFreeFlight(const TrackedComponent& c, double sigma, const TrackRay&
   if (!(sigma > 0) || !(t_cap > ta)) return kInf;
   majorantPieces(c, ray, ta, t_cap, pieces);
   for (const MajorantPiece& p : pieces) {
-    double t = p.t0;
-    for (;;) {
-      const double A = sigma * envelope(p.hi0, p.c_hi, p.t0, t);
-      t += invertMajorantDepth(A, p.c_hi, -std::log1p(-rng.uniform()));
-      if (!(t < p.t1)) break;  // no event left on this piece (memoryless: go on to the next)
-      if (p.exact) return t;   // the majorant is the density: every event is real
-      const double rho = trackedDensity(c, ray, t);
-      const double hi = envelope(p.hi0, p.c_hi, p.t0, t);
-      ++stats.tentative;
-      if (rho > hi * (1 + kSlack) + 1e-300) ++stats.violations;
-      if (rng.uniform() * hi < rho) return t;  // real collision with probability rho / rho_hi
-    }
+    // Delta tracking against sigma rho_hi: a tentative collision is real with probability
+    // rho / rho_hi; none left on this piece: the next one restarts the (memoryless) process.
+    const double t = majorantProcess(
+        p.t0, p.t1, p.c_hi, [&](double u) { return sigma * p.hi(u); }, rng, [&](double u) {
+          if (p.exact) return true;  // the majorant is the density: every event is real
+          const double rho = trackedDensity(c, ray, u);
+          const double hi = p.hi(u);
+          ++stats.tentative;
+          if (rho > hi * (1 + kSlack) + 1e-300) ++stats.violations;
+          return rng.uniform() * hi < rho;
+        });
+    if (t < kInf) return t;
   }
   return kInf;
 }
@@ -323,18 +251,16 @@ double estimateTransmittance(const TrackedComponent& c, double sigma, const Trac
     T *= std::exp(-sigma * envelopeIntegral(p.lo0, p.c_lo, p.t1 - p.t0));
     if (p.exact) continue;
     // Residual part by ratio tracking against sigma rho_hi >= sigma (rho - rho_lo).
-    double t = p.t0;
-    for (;;) {
-      const double A = sigma * envelope(p.hi0, p.c_hi, p.t0, t);
-      t += invertMajorantDepth(A, p.c_hi, -std::log1p(-rng.uniform()));
-      if (!(t < p.t1)) break;
-      const double rho = trackedDensity(c, ray, t);
-      const double hi = envelope(p.hi0, p.c_hi, p.t0, t);
-      const double lo = envelope(p.lo0, p.c_lo, p.t0, t);
-      ++stats.tentative;
-      if (rho > hi * (1 + kSlack) + 1e-300 || rho < lo * (1 - kSlack) - 1e-300) ++stats.violations;
-      T *= 1 - (rho - lo) / hi;
-    }
+    majorantProcess(
+        p.t0, p.t1, p.c_hi, [&](double u) { return sigma * p.hi(u); }, rng, [&](double u) {
+          const double rho = trackedDensity(c, ray, u);
+          const double hi = p.hi(u);
+          const double lo = p.lo(u);
+          ++stats.tentative;
+          if (rho > hi * (1 + kSlack) + 1e-300 || rho < lo * (1 - kSlack) - 1e-300) ++stats.violations;
+          T *= 1 - (rho - lo) / hi;
+          return false;
+        });
     // Roulette a vanishing estimate (unbiased: survivors are scaled up by 1/q).
     if (T < 1e-3) {
       if (rng.uniform() * 1e-3 >= T) return 0.0;

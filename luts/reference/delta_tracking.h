@@ -13,7 +13,8 @@
 //    monotone on a piece and its end values bound it (constant envelopes).
 //  - Constant: rho = 1 exactly (hi = lo): free flights invert the optical depth analytically and
 //    the transmittance is exact.
-//  - Grid: a coarse max/min grid (8^3 texels per cell) walked by a 3D DDA; constant envelopes.
+//  - Grid: a coarse max/min grid (8^3 texels per cell) walked by a 3D DDA (grid_dda.h); constant
+//    envelopes.
 // Free flights use delta (Woodcock) tracking against sigma rho_hi. Transmittance uses residual
 // ratio tracking (Novak et al. 2014) with rho_lo as the control: T = exp(-sigma integral rho_lo)
 // * prod_i (1 - (rho(t_i) - rho_lo(t_i)) / rho_hi(t_i)) over the events of the majorant process,
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "atmosphere.h"
+#include "envelope_segment.h"
 #include "rng.h"
 
 namespace sky::ref {
@@ -39,12 +41,9 @@ struct TrackRay {
   Vec3 at(double t) const { return {o.x + t * d.x, o.y + t * d.y, o.z + t * d.z}; }
 };
 
-struct MajorantPiece {
-  double t0 = 0, t1 = 0;
-  double hi0 = 0, c_hi = 0;  // rho_hi(t) = hi0 exp(-c_hi (t - t0))
-  double lo0 = 0, c_lo = 0;  // rho_lo(t) = lo0 exp(-c_lo (t - t0))
-  bool exact = false;        // rho == rho_hi == rho_lo on the piece (constant density)
-};
+// A piece with its envelopes of rho: rho_lo(t) = lo0 exp(-c_lo (t - t0)) <= rho(t) <= rho_hi(t)
+// = hi0 exp(-c_hi (t - t0)); exact where rho == rho_hi == rho_lo (constant density).
+using MajorantPiece = EnvelopeSegment;
 
 struct MajorantGrid;  // coarse grid of a DensityGrid (delta_tracking.cpp)
 

@@ -225,19 +225,7 @@ void KdTreeMajorant::segments(const Ray& ray, double ta, double tb, int, std::ve
     for (;;) {
       const Node& n = nodes_[static_cast<size_t>(cur.node)];
       if (n.axis < 0) {
-        if (n.hi > 0 && cur.t1 > cur.t0) {
-          if (!out.empty() && out.back().t1 == cur.t0 && out.back().hi0 == n.hi && out.back().lo0 == n.lo &&
-              out.back().c_hi == 0) {
-            out.back().t1 = cur.t1;
-          } else {
-            Segment s;
-            s.t0 = cur.t0;
-            s.t1 = cur.t1;
-            s.hi0 = n.hi;
-            s.lo0 = n.lo;
-            out.push_back(s);
-          }
-        }
+        if (n.hi > 0 && cur.t1 > cur.t0) appendConstantSegment(out, cur.t0, cur.t1, n.hi, n.lo);
         if (top == 0) break;
         cur = stack[--top];
         continue;

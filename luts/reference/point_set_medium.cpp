@@ -175,13 +175,7 @@ class ParticleChords final : public MajorantSource {
       const double t0 = events[k].first, t1 = k + 1 < events.size() ? events[k + 1].first : t0;
       // Rounding of the running sum: never below the largest partial sum's 1e-12.
       const double hi = std::max(sum, 0.0) + 1e-12 * largest;
-      if (t1 > t0 && sum > 1e-15 * largest) {
-        Segment s;
-        s.t0 = t0;
-        s.t1 = t1;
-        s.hi0 = hi;
-        out.push_back(s);
-      }
+      if (t1 > t0 && sum > 1e-15 * largest) out.push_back(Segment::constant(t0, t1, hi));
     }
   }
 

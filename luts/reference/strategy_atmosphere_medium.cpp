@@ -211,17 +211,7 @@ void AtmosphereEnvelopes::segments(const Ray& ray, double ta, double tb, int c, 
   majorantPieces(tracked_[static_cast<size_t>(c)], TrackRay(ray.o, ray.d), ta, tb, pieces);
   const double s = m_->componentSigmaT(static_cast<size_t>(c));
   if (!(s > 0)) return;
-  for (const MajorantPiece& p : pieces) {
-    Segment g;
-    g.t0 = p.t0;
-    g.t1 = p.t1;
-    g.hi0 = s * p.hi0;
-    g.c_hi = p.c_hi;
-    g.lo0 = s * p.lo0;
-    g.c_lo = p.c_lo;
-    g.exact = p.exact;
-    out.push_back(g);
-  }
+  for (const MajorantPiece& p : pieces) out.push_back(p.scaled(s));
 }
 
 }  // namespace

@@ -104,11 +104,9 @@ class CloudMedium final : public Medium, public std::enable_shared_from_this<Clo
       if (!(b > a)) continue;
       const double n = std::ceil((b - a) / kPiece);
       for (double i = 0; i < n; ++i) {
-        Segment g;
-        g.t0 = a + (b - a) * i / n;
-        g.t1 = i + 1 == n ? b : a + (b - a) * (i + 1) / n;
-        g.hi0 = f_->majorant(ray.at(g.t0), ray.at(g.t1));
-        if (g.hi0 > 0) out.push_back(g);
+        const double t0 = a + (b - a) * i / n, t1 = i + 1 == n ? b : a + (b - a) * (i + 1) / n;
+        const double hi = f_->majorant(ray.at(t0), ray.at(t1));
+        if (hi > 0) out.push_back(Segment::constant(t0, t1, hi));
       }
     }
   }

@@ -131,13 +131,8 @@ void ExistingMinMaxGrid::segments(const Ray& ray, double ta, double tb, int, std
   majorantPieces(tracked_, TrackRay(ray.o, ray.d), ta, tb, pieces);
   const double s = m_->spec().sigma_scale;
   for (const MajorantPiece& p : pieces) {
-    Segment g;
-    g.t0 = p.t0;
-    g.t1 = p.t1;
-    g.hi0 = s * p.hi0;
-    g.lo0 = s * p.lo0;
-    g.exact = false;  // equal min and max still leave the trilinear blend: checked like the rest
-    out.push_back(g);
+    out.push_back(p.scaled(s));
+    out.back().exact = false;  // equal min and max still leave the trilinear blend: checked like the rest
   }
 }
 

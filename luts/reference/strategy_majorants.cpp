@@ -4,12 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grid_dda.h"
 #include "parallel.h"
 
 namespace sky::ref::strategy {
 
-double Segment::hi(double t) const { return c_hi == 0 ? hi0 : hi0 * std::exp(-c_hi * (t - t0)); }
-double Segment::lo(double t) const { return c_lo == 0 ? lo0 : lo0 * std::exp(-c_lo * (t - t0)); }
+void appendConstantSegment(std::vector<Segment>& out, double t0, double t1, double hi, double lo) {
+  if (!out.empty() && out.back().t1 == t0 && out.back().hi0 == hi && out.back().lo0 == lo && out.back().c_hi == 0)
+    out.back().t1 = t1;
+  else
+    out.push_back(Segment::constant(t0, t1, hi, lo));
+}
 
 GlobalMajorant::GlobalMajorant(std::shared_ptr<const Medium> medium)
     : medium_(std::move(medium)), sigma_maj_(medium_->globalSigmaTMax()) {
@@ -19,12 +24,7 @@ GlobalMajorant::GlobalMajorant(std::shared_ptr<const Medium> medium)
 
 void GlobalMajorant::segments(const Ray&, double ta, double tb, int, std::vector<Segment>& out) const {
   out.clear();
-  if (!(tb > ta) || !(sigma_maj_ > 0)) return;
-  Segment s;
-  s.t0 = ta;
-  s.t1 = tb;
-  s.hi0 = sigma_maj_;
-  out.push_back(s);
+  if (tb > ta && sigma_maj_ > 0) out.push_back(Segment::constant(ta, tb, sigma_maj_));
 }
 
 MinMaxGridMajorant::MinMaxGridMajorant(std::shared_ptr<const Medium> medium, int cells_longest_axis, int threads)
@@ -57,58 +57,20 @@ MinMaxGridMajorant::MinMaxGridMajorant(std::shared_ptr<const Medium> medium, int
 
 void MinMaxGridMajorant::segments(const Ray& ray, double ta, double tb, int, std::vector<Segment>& out) const {
   segmentsWithFallback(box_, ray, ta, tb, global_, out, [&](double t0, double t1) {
-    // Amanatides-Woo DDA from the entry point.
-    const double o[3] = {ray.o.x, ray.o.y, ray.o.z}, d[3] = {ray.d.x, ray.d.y, ray.d.z};
-    const double lo[3] = {box_.lo.x, box_.lo.y, box_.lo.z};
-    int cell[3], step[3];
-    double t_next[3], t_delta[3];
+    // The cells from the entry point, the first one found half a 1e-6 of the smallest cell past it.
     const double tm = 0.5 * (t0 + std::min(t1, t0 + 1e-6 * std::min({cell_[0], cell_[1], cell_[2]})));
-    for (int a = 0; a < 3; ++a) {
-      const double x = o[a] + tm * d[a];
-      cell[a] = std::clamp(static_cast<int>(std::floor((x - lo[a]) / cell_[a])), 0, n_[a] - 1);
-      if (d[a] > 0) {
-        step[a] = 1;
-        t_next[a] = (lo[a] + (cell[a] + 1) * cell_[a] - o[a]) / d[a];
-        t_delta[a] = cell_[a] / d[a];
-      } else if (d[a] < 0) {
-        step[a] = -1;
-        t_next[a] = (lo[a] + cell[a] * cell_[a] - o[a]) / d[a];
-        t_delta[a] = -cell_[a] / d[a];
-      } else {
-        step[a] = 0;
-        t_next[a] = kInf;
-        t_delta[a] = kInf;
-      }
-    }
-    double t = t0;
-    while (t < t1) {
-      const int a = (t_next[0] < t_next[1]) ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
-      const double t_exit = std::min(t1, t_next[a]);
-      const size_t idx = (static_cast<size_t>(cell[2]) * static_cast<size_t>(n_[1]) + static_cast<size_t>(cell[1])) *
+    GridDda dda(box_.lo, cell_, n_, ray.o, ray.d, t0, t1, tm);
+    GridCellSegment c;
+    while (dda.next(c)) {
+      const size_t idx = (static_cast<size_t>(c.cell[2]) * static_cast<size_t>(n_[1]) + static_cast<size_t>(c.cell[1])) *
                              static_cast<size_t>(n_[0]) +
-                         static_cast<size_t>(cell[0]);
-      if (t_exit > t && hi_[idx] > 0) {
-        Segment s;
-        s.t0 = t;
-        s.t1 = t_exit;
-        s.hi0 = hi_[idx];
-        s.lo0 = lo_[idx];
-        if (!out.empty() && out.back().t1 == s.t0 && out.back().hi0 == s.hi0 && out.back().lo0 == s.lo0 &&
-            out.back().c_hi == 0)
-          out.back().t1 = s.t1;  // merge equal neighbours: fewer segments, same process
-        else
-          out.push_back(s);
-      }
-      t = t_exit;
-      cell[a] += step[a];
-      if (cell[a] < 0 || cell[a] >= n_[a]) {
-        // Left the grid a rounding error before t1 (the box exit): the last cell closes the ray.
-        if (!out.empty() && out.back().t1 < t1 && t1 - out.back().t1 <= 1e-9 * (std::abs(t1) + cell_[a]))
-          out.back().t1 = t1;
-        break;
-      }
-      t_next[a] += t_delta[a];
+                         static_cast<size_t>(c.cell[0]);
+      if (hi_[idx] > 0) appendConstantSegment(out, c.t0, c.t1, hi_[idx], lo_[idx]);
     }
+    // Left the grid a rounding error before t1 (the box exit): the last cell closes the ray.
+    const int a = dda.exitAxis();
+    if (a >= 0 && !out.empty() && out.back().t1 < t1 && t1 - out.back().t1 <= 1e-9 * (std::abs(t1) + cell_[a]))
+      out.back().t1 = t1;
   });
 }
 

@@ -8,24 +8,26 @@
 // atmosphere's native one, whose analytic envelopes are per component.
 //
 // Sources here: the global majorant (one constant over the whole medium) and the generic min-max
-// grid (cells over Medium::structureBox, bounds from Medium::sigmaTBounds, walked by a 3D DDA).
+// grid (cells over Medium::structureBox, bounds from Medium::sigmaTBounds, walked by the 3D DDA of
+// grid_dda.h).
 // The adaptive kd-tree is in majorant_kdtree.h, the media's native sources with the media.
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "envelope_segment.h"
 #include "strategy_medium.h"
 
 namespace sky::ref::strategy {
 
-struct Segment {
-  double t0 = 0, t1 = 0;
-  double hi0 = 0, c_hi = 0;  // sigma_hi(t) = hi0 exp(-c_hi (t - t0)), m^-1
-  double lo0 = 0, c_lo = 0;  // sigma_lo(t) = lo0 exp(-c_lo (t - t0)), m^-1
-  bool exact = false;        // sigma_t,c == sigma_hi == sigma_lo on the segment
-  double hi(double t) const;
-  double lo(double t) const;
-};
+// sigma_lo(t) = lo0 exp(-c_lo (t - t0)) <= sigma_t,c(t) <= sigma_hi(t) = hi0 exp(-c_hi (t - t0)),
+// m^-1; exact where sigma_t,c == sigma_hi == sigma_lo on the segment.
+using Segment = EnvelopeSegment;
+
+// Appends the constant segment sigma_lo = lo <= sigma_t <= sigma_hi = hi on [t0, t1], or
+// extends the last one where it ends at t0 with the same constant bounds (fewer segments, the
+// same majorant process): the walks of the min-max grid and the kd-tree.
+void appendConstantSegment(std::vector<Segment>& out, double t0, double t1, double hi, double lo);
 
 class MajorantSource {
  public:
@@ -86,13 +88,7 @@ void segmentsWithFallback(const Box& box, const Ray& ray, double ta, double tb, 
   double a = ta, b = tb;
   const bool hit = box.clip(ray, a, b);
   auto outside = [&](double u, double v) {
-    if (v > u && sigma_out > 0) {
-      Segment s;
-      s.t0 = u;
-      s.t1 = v;
-      s.hi0 = sigma_out;
-      out.push_back(s);
-    }
+    if (v > u && sigma_out > 0) out.push_back(Segment::constant(u, v, sigma_out));
   };
   if (!hit) {
     outside(ta, tb);

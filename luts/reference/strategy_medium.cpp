@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grid_dda.h"
+#include "phase.h"
+
 namespace sky::ref::strategy {
 
 double Box::area() const {
@@ -10,21 +13,7 @@ double Box::area() const {
   return 2 * (a * b + b * c + c * a);
 }
 
-bool Box::clip(const Ray& r, double& t0, double& t1) const {
-  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
-  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0) {
-      if (o[a] < l[a] || o[a] > h[a]) return false;
-      continue;
-    }
-    double u = (l[a] - o[a]) / d[a], v = (h[a] - o[a]) / d[a];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-  }
-  return t1 > t0;
-}
+bool Box::clip(const Ray& r, double& t0, double& t1) const { return clipToBox(lo, hi, r.o, r.d, t0, t1); }
 
 void TrackStats::merge(const TrackStats& o) {
   tentative += o.tentative;

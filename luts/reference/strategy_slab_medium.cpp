@@ -97,13 +97,7 @@ double SlabExact::channelSigmaT(const Vec3& p, int) const { return m_->sigmaT(p)
 
 void SlabExact::segments(const Ray& ray, double ta, double tb, int, std::vector<Segment>& out) const {
   out.clear();
-  if (!m_->clip(ray, ta, tb)) return;
-  Segment s;
-  s.t0 = ta;
-  s.t1 = tb;
-  s.hi0 = s.lo0 = 1;
-  s.exact = true;
-  out.push_back(s);
+  if (m_->clip(ray, ta, tb)) out.push_back(Segment::constant(ta, tb, 1, 1, true));
 }
 
 }  // namespace

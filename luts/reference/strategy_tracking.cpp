@@ -4,28 +4,14 @@
 #include <cmath>
 #include <vector>
 
+#include "envelope_segment.h"
+
 namespace sky::ref::strategy {
 
 namespace {
 
 constexpr double kSlack = 1e-9;       // relative: bounds and densities are computed differently
 constexpr double kRoulette = 0.05;    // ratio tracking: roulette below this transmittance
-
-// Distance s >= 0 from `from` at which the optical depth of the majorant A exp(-c s) reaches
-// lambda; +inf if it never does. integral_0^s A e^{-c u} du = (A / c)(1 - e^{-c s}).
-double invertMajorant(double A, double c, double lambda) {
-  if (!(A > 0)) return kInf;
-  const double x = c * lambda / A;
-  if (std::abs(x) < 1e-8) return lambda / A * (1 + x * (0.5 + x / 3));
-  if (x >= 1) return kInf;
-  return -std::log1p(-x) / c;
-}
-
-// integral_0^L a exp(-c u) du.
-double envelopeIntegral(double a, double c, double L) {
-  if (std::abs(c * L) < 1e-12) return a * L;
-  return -a * std::expm1(-c * L) / c;
-}
 
 void checkUpper(double sigma, double hi, TrackStats& st) {
   if (sigma > hi * (1 + kSlack) + 1e-300) {
@@ -34,28 +20,38 @@ void checkUpper(double sigma, double hi, TrackStats& st) {
   }
 }
 
-// Walks the segments of one channel over [ta, cap) in windows (the source's window, doubling),
-// calling event(seg, t) at each tentative collision; event returns true to stop. Returns the t
-// where it stopped, or +inf.
-template <class Event>
-double walkMajorant(const MajorantSource& src, int channel, const Ray& ray, double ta, double cap, Rng& rng,
-                    std::vector<Segment>& segs, Event&& event) {
+// Walks the segments of one channel over [ta, cap) in windows (the source's window, doubling
+// each time), calling window_body(segs) with each window's segments; window_body returns true to
+// stop. Returns whether it stopped.
+template <class WindowBody>
+bool forEachWindow(const MajorantSource& src, int channel, const Ray& ray, double ta, double cap,
+                   std::vector<Segment>& segs, WindowBody&& window_body) {
   double a = ta, w = src.window();
   while (a < cap) {
     const double b = std::isfinite(w) ? std::min(cap, a + w) : cap;
     src.segments(ray, a, b, channel, segs);
-    for (const Segment& s : segs) {
-      double t = s.t0;
-      for (;;) {
-        t += invertMajorant(s.hi(t), s.c_hi, -std::log1p(-rng.uniform()));
-        if (!(t < s.t1)) break;  // memoryless: the next segment restarts the process
-        if (event(s, t)) return t;
-      }
-    }
+    if (window_body(segs)) return true;
     a = b;
     w *= 2;
   }
-  return kInf;
+  return false;
+}
+
+// The tentative collisions of one channel's majorant process over [ta, cap), calling
+// event(seg, t) at each; event returns true to stop. Returns the t where it stopped, or +inf.
+template <class Event>
+double walkMajorant(const MajorantSource& src, int channel, const Ray& ray, double ta, double cap, Rng& rng,
+                    std::vector<Segment>& segs, Event&& event) {
+  double t_stop = kInf;
+  forEachWindow(src, channel, ray, ta, cap, segs, [&](const std::vector<Segment>& window) {
+    for (const Segment& s : window) {
+      t_stop = majorantProcess(
+          s.t0, s.t1, s.c_hi, [&](double t) { return s.hi(t); }, rng, [&](double t) { return event(s, t); });
+      if (t_stop < kInf) return true;
+    }
+    return false;
+  });
+  return t_stop;
 }
 
 double deltaChannel(const MajorantSource& src, int c, const Ray& ray, double ta, double cap, Rng& rng,
@@ -213,11 +209,9 @@ class RatioTransmittance final : public TransmittanceEstimator {
     thread_local std::vector<Segment> segs;
     double T = 1;
     for (int c = 0; c < src_->channels() && T > 0; ++c) {
-      double a = ta, w = src_->window();
-      while (a < tb && T > 0) {
-        const double b = std::isfinite(w) ? std::min(tb, a + w) : tb;
-        src_->segments(ray, a, b, c, segs);
-        for (const Segment& s : segs) {
+      bool killed = false;  // by the roulette
+      forEachWindow(*src_, c, ray, ta, tb, segs, [&](const std::vector<Segment>& window) {
+        for (const Segment& s : window) {
           const double len = s.t1 - s.t0;
           if (s.exact) {
             T *= std::exp(-envelopeIntegral(s.hi0, s.c_hi, len));
@@ -229,28 +223,32 @@ class RatioTransmittance final : public TransmittanceEstimator {
           if (residual_) T *= std::exp(-envelopeIntegral(s.lo0, s.c_lo, len));
           const double r0 = constant ? s.hi0 - lo0 : s.hi0;
           if (!(r0 > 0)) continue;
-          double t = s.t0;
-          for (;;) {
-            t += invertMajorant(constant ? r0 : s.hi(t), constant ? 0.0 : s.c_hi, -std::log1p(-rng.uniform()));
-            if (!(t < s.t1)) break;
-            ++st.tentative;
-            ++st.evaluations;
-            const double sigma = src_->channelSigmaT(ray.at(t), c);
-            const double hi = s.hi(t), lo = residual_ ? s.lo(t) : 0.0;
-            checkUpper(sigma, hi, st);
-            if (residual_ && sigma < lo * (1 - kSlack) - 1e-300) ++st.violations;
-            const double r = constant ? r0 : hi;
-            T *= 1 - (sigma - lo) / r;
-            if (T < kRoulette) {
-              // Survive with probability T / kRoulette carrying kRoulette: the mean is unchanged.
-              if (!(rng.uniform() * kRoulette < T)) return 0.0;
-              T = kRoulette;
-            }
-          }
+          majorantProcess(
+              s.t0, s.t1, constant ? 0.0 : s.c_hi, [&](double t) { return constant ? r0 : s.hi(t); }, rng,
+              [&](double t) {
+                ++st.tentative;
+                ++st.evaluations;
+                const double sigma = src_->channelSigmaT(ray.at(t), c);
+                const double hi = s.hi(t), lo = residual_ ? s.lo(t) : 0.0;
+                checkUpper(sigma, hi, st);
+                if (residual_ && sigma < lo * (1 - kSlack) - 1e-300) ++st.violations;
+                const double r = constant ? r0 : hi;
+                T *= 1 - (sigma - lo) / r;
+                if (T < kRoulette) {
+                  // Survive with probability T / kRoulette carrying kRoulette: the mean is unchanged.
+                  if (!(rng.uniform() * kRoulette < T)) {
+                    killed = true;
+                    return true;
+                  }
+                  T = kRoulette;
+                }
+                return false;
+              });
+          if (killed) return true;
         }
-        a = b;
-        w *= 2;
-      }
+        return !(T > 0);
+      });
+      if (killed) return 0.0;
     }
     return T;
   }
