@@ -42,13 +42,9 @@ struct MajorantGrid {
       for (int J = 0; J < cy; ++J)
         for (int I = 0; I < cx; ++I) {
           double mx = -kInf, mn = kInf;
-          for (int k = std::max(0, K * kGridCell - 1); k <= std::min(g.nz - 1, (K + 1) * kGridCell); ++k)
-            for (int j = std::max(0, J * kGridCell - 1); j <= std::min(g.ny - 1, (J + 1) * kGridCell); ++j)
-              for (int i = std::max(0, I * kGridCell - 1); i <= std::min(g.nx - 1, (I + 1) * kGridCell); ++i) {
-                const double v = g.values[static_cast<size_t>((k * g.ny + j) * g.nx + i)];
-                mx = std::max(mx, v);
-                mn = std::min(mn, v);
-              }
+          gridValueRange(g, std::max(0, I * kGridCell - 1), std::min(g.nx - 1, (I + 1) * kGridCell),
+                         std::max(0, J * kGridCell - 1), std::min(g.ny - 1, (J + 1) * kGridCell),
+                         std::max(0, K * kGridCell - 1), std::min(g.nz - 1, (K + 1) * kGridCell), mn, mx);
           const size_t idx = static_cast<size_t>((K * cy + J) * cx + I);
           max[idx] = mx;
           min[idx] = mn;

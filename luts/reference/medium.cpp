@@ -28,13 +28,31 @@ double densityAtAltitude(const DensityProfile& p, double h) {
   throw std::invalid_argument("density.type grid has no altitude-only value (it needs a point)");
 }
 
+double gridTexelCoordinate(double x, double lo, double hi, int n) {
+  return std::clamp((x - lo) / (hi - lo) * n - 0.5, 0.0, static_cast<double>(n - 1));
+}
+
+void trilinearTexelRange(double x_lo, double x_hi, double lo, double hi, int n, int& i0, int& i1) {
+  i0 = std::max(0, static_cast<int>(std::floor(gridTexelCoordinate(x_lo, lo, hi, n) - 1e-9)));
+  i1 = std::min(n - 1, static_cast<int>(std::floor(gridTexelCoordinate(x_hi, lo, hi, n) + 1e-9)) + 1);
+}
+
+void gridValueRange(const DensityGrid& g, int i0, int i1, int j0, int j1, int k0, int k1, double& v_min,
+                    double& v_max) {
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const double v = g.values[static_cast<size_t>((k * g.ny + j) * g.nx + i)];
+        v_max = std::max(v_max, v);
+        v_min = std::min(v_min, v);
+      }
+}
+
 double densityInGrid(const DensityGrid& g, const Vec3& x) {
   if (x.x < g.lo.x || x.y < g.lo.y || x.z < g.lo.z || x.x > g.hi.x || x.y > g.hi.y || x.z > g.hi.z)
     return 0.0;
-  // Continuous texel coordinate with sample i at texel centre lo + (i + 0.5) (hi - lo) / n.
   auto coord = [](double v, double lo, double hi, int n, int& i0, double& u) {
-    const double s = (v - lo) / (hi - lo) * n - 0.5;
-    const double c = std::clamp(s, 0.0, static_cast<double>(n - 1));
+    const double c = gridTexelCoordinate(v, lo, hi, n);
     i0 = std::min(static_cast<int>(c), std::max(n - 2, 0));
     u = n > 1 ? c - i0 : 0.0;
   };

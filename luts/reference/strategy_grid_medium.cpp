@@ -11,17 +11,6 @@
 
 namespace sky::ref::strategy {
 
-void trilinearTexelRange(double lo, double hi, double box_lo, double box_hi, int n, int& i0, int& i1) {
-  // Continuous coordinate s = (x - lo) / (hi - lo) n - 0.5, clamped to [0, n - 1]; a lookup at s
-  // mixes texels floor(s) and floor(s) + 1 (clamped), so [floor(s_lo), floor(s_hi) + 1].
-  auto coord = [&](double x) {
-    return std::clamp((x - box_lo) / (box_hi - box_lo) * n - 0.5, 0.0, static_cast<double>(n - 1));
-  };
-  // 1e-9 texel of slack: a coordinate on a texel centre may round to either side.
-  i0 = std::max(0, static_cast<int>(std::floor(coord(lo) - 1e-9)));
-  i1 = std::min(n - 1, static_cast<int>(std::floor(coord(hi) + 1e-9)) + 1);
-}
-
 namespace {
 
 class GridMedium;
@@ -85,13 +74,7 @@ class GridMedium final : public Medium, public std::enable_shared_from_this<Grid
     trilinearTexelRange(b.lo.y, b.hi.y, g.lo.y, g.hi.y, g.ny, j0, j1);
     trilinearTexelRange(b.lo.z, b.hi.z, g.lo.z, g.hi.z, g.nz, k0, k1);
     double mx = 0, mn = 1e300;
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) {
-          const double v = g.values[static_cast<size_t>((k * g.ny + j) * g.nx + i)];
-          mx = std::max(mx, v);
-          mn = std::min(mn, v);
-        }
+    gridValueRange(g, i0, i1, j0, j1, k0, k1, mn, mx);
     const bool within = box_.contains(b.lo) && box_.contains(b.hi);
     hi = s_.sigma_scale * mx * (1 + 1e-12);
     lo = within ? s_.sigma_scale * mn * (1 - 1e-12) : 0.0;

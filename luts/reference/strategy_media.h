@@ -39,8 +39,4 @@ struct GridSpec {
 };
 std::shared_ptr<const Medium> makeGridMedium(const GridSpec& spec);
 
-// Texel range of a trilinear lookup anywhere in [lo, hi] along one axis of n texels over
-// [box_lo, box_hi] (texel centres at box_lo + (i + 0.5) (box_hi - box_lo) / n, clamped).
-void trilinearTexelRange(double lo, double hi, double box_lo, double box_hi, int n, int& i0, int& i1);
-
 }  // namespace sky::ref::strategy
