@@ -37,9 +37,9 @@ bool overlaps(const Box& a, const Box& b) {
 
 class ParticleChords;
 
-class PointSetMedium final : public Medium, public std::enable_shared_from_this<PointSetMedium> {
+class PointSetMedium final : public UniformPhaseMedium, public std::enable_shared_from_this<PointSetMedium> {
  public:
-  explicit PointSetMedium(const PointSetSpec& s) : s_(s) {
+  explicit PointSetMedium(const PointSetSpec& s) : UniformPhaseMedium(s.phase), s_(s) {
     if (s_.particles.empty()) throw std::invalid_argument("point-set medium: no particles");
     if (!(s_.sigma_scale >= 0)) throw std::invalid_argument("point-set medium: sigma_scale must be >= 0");
     if (!(s_.albedo >= 0 && s_.albedo <= 1)) throw std::invalid_argument("point-set medium: albedo must be in [0, 1]");
@@ -89,20 +89,7 @@ class PointSetMedium final : public Medium, public std::enable_shared_from_this<
     return s;
   }
   double sigmaS(const Vec3& x) const override { return s_.albedo * sigmaT(x); }
-  double phase(const Vec3&, double c) const override { return evalPhase(s_.phase, c); }
-  double samplePhaseCos(const Vec3&, Rng& rng) const override {
-    const double u1 = rng.uniform();
-    return sky::ref::samplePhaseCos(s_.phase, u1, rng.uniform());
-  }
-  RayExtent extent(const Ray& ray) const override {
-    RayExtent e;
-    double a = 0, b = kInf;
-    if (!box_.clip(ray, a, b)) return e;
-    e.empty = false;
-    e.t_in = a;
-    e.t_out = b;
-    return e;
-  }
+  RayExtent extent(const Ray& ray) const override { return boxExtent(box_, ray); }
   void sigmaTBounds(const Box& b, double& lo, double& hi) const override {
     lo = hi = 0;
     const auto& nodes = bvh_.nodes();

@@ -31,10 +31,10 @@ class CloudBlockBound final : public MajorantSource {
   std::shared_ptr<const CloudMedium> m_;
 };
 
-class CloudMedium final : public Medium, public std::enable_shared_from_this<CloudMedium> {
+class CloudMedium final : public UniformPhaseMedium, public std::enable_shared_from_this<CloudMedium> {
  public:
   CloudMedium(std::shared_ptr<const CloudField> f, double cx, double cy, double half)
-      : f_(std::move(f)), phase_(cloudPhaseFunction(f_->params())) {
+      : UniformPhaseMedium(cloudPhaseFunction(f->params())), f_(std::move(f)) {
     if (!(half > 0)) throw std::invalid_argument("cloud medium: the structure window must have a positive size");
     const CloudParams& c = f_->params();
     const double R = c.planet_radius_m;
@@ -51,11 +51,6 @@ class CloudMedium final : public Medium, public std::enable_shared_from_this<Clo
   std::string name() const override { return "cloud"; }
   double sigmaT(const Vec3& p) const override { return f_->sigmaT(p); }
   double sigmaS(const Vec3& p) const override { return f_->params().albedo * f_->sigmaT(p); }
-  double phase(const Vec3&, double c) const override { return evalPhase(phase_, c); }
-  double samplePhaseCos(const Vec3&, Rng& rng) const override {
-    const double u1 = rng.uniform();
-    return sky::ref::samplePhaseCos(phase_, u1, rng.uniform());
-  }
   RayExtent extent(const Ray& ray) const override {
     RayExtent e;
     e.hits_surface = hitsGround(*f_, ray.o, ray.d);  // the planet blocks the sun; the ground is black
@@ -125,7 +120,6 @@ class CloudMedium final : public Medium, public std::enable_shared_from_this<Clo
 
  private:
   std::shared_ptr<const CloudField> f_;
-  PhaseFunction phase_;
   Box box_;
   double global_ = 0;
 };

@@ -29,9 +29,9 @@ class ExistingMinMaxGrid final : public MajorantSource {
   TrackedComponent tracked_;
 };
 
-class GridMedium final : public Medium, public std::enable_shared_from_this<GridMedium> {
+class GridMedium final : public UniformPhaseMedium, public std::enable_shared_from_this<GridMedium> {
  public:
-  explicit GridMedium(const GridSpec& s) : s_(s) {
+  explicit GridMedium(const GridSpec& s) : UniformPhaseMedium(s.phase), s_(s) {
     if (!s_.grid) throw std::invalid_argument("grid medium: no grid");
     const DensityGrid& g = *s_.grid;
     if (g.nx < 1 || g.ny < 1 || g.nz < 1 || g.values.size() != static_cast<size_t>(g.nx) * g.ny * g.nz)
@@ -50,20 +50,7 @@ class GridMedium final : public Medium, public std::enable_shared_from_this<Grid
   std::string name() const override { return "grid"; }
   double sigmaT(const Vec3& p) const override { return s_.sigma_scale * densityInGrid(*s_.grid, p); }
   double sigmaS(const Vec3& p) const override { return s_.albedo * sigmaT(p); }
-  double phase(const Vec3&, double c) const override { return evalPhase(s_.phase, c); }
-  double samplePhaseCos(const Vec3&, Rng& rng) const override {
-    const double u1 = rng.uniform();
-    return sky::ref::samplePhaseCos(s_.phase, u1, rng.uniform());
-  }
-  RayExtent extent(const Ray& ray) const override {
-    RayExtent e;
-    double a = 0, b = kInf;
-    if (!box_.clip(ray, a, b)) return e;
-    e.empty = false;
-    e.t_in = a;
-    e.t_out = b;
-    return e;
-  }
+  RayExtent extent(const Ray& ray) const override { return boxExtent(box_, ray); }
   void sigmaTBounds(const Box& b, double& lo, double& hi) const override {
     const DensityGrid& g = *s_.grid;
     lo = hi = 0;

@@ -22,6 +22,23 @@ void TrackStats::merge(const TrackStats& o) {
   worst_ratio = std::max(worst_ratio, o.worst_ratio);
 }
 
+double UniformPhaseMedium::phase(const Vec3&, double cos_theta) const { return evalPhase(phase_, cos_theta); }
+
+double UniformPhaseMedium::samplePhaseCos(const Vec3&, Rng& rng) const {
+  const double u1 = rng.uniform();  // drawn first: the order of the two uniforms is fixed
+  return sky::ref::samplePhaseCos(phase_, u1, rng.uniform());
+}
+
+RayExtent boxExtent(const Box& box, const Ray& ray) {
+  RayExtent e;
+  double a = 0, b = kInf;
+  if (!box.clip(ray, a, b)) return e;
+  e.empty = false;
+  e.t_in = a;
+  e.t_out = b;
+  return e;
+}
+
 Vec3 Medium::surfaceNormal(const Vec3&) const { return {0, 0, 1}; }
 
 void Medium::supportIntervals(const Ray&, double ta, double tb, std::vector<std::pair<double, double>>& out) const {

@@ -114,6 +114,20 @@ class Medium {
   virtual size_t memoryBytes() const = 0;
 };
 
+// A medium with one phase function everywhere (the slab, the cloud, the grid, the point set).
+class UniformPhaseMedium : public Medium {
+ public:
+  explicit UniformPhaseMedium(const PhaseFunction& phase) : phase_(phase) {}
+  double phase(const Vec3&, double cos_theta) const final;
+  double samplePhaseCos(const Vec3&, Rng& rng) const final;
+
+ private:
+  PhaseFunction phase_;
+};
+
+// The extent of a ray in a medium whose support is the closed box (t >= 0, no surface).
+RayExtent boxExtent(const Box& box, const Ray& ray);
+
 // The collimated sun: unit direction towards it and its irradiance normal to the beam.
 struct Sun {
   Vec3 to_sun{0, 0, 1};

@@ -26,9 +26,9 @@ class SlabExact final : public MajorantSource {
   std::shared_ptr<const SlabMedium> m_;
 };
 
-class SlabMedium final : public Medium, public std::enable_shared_from_this<SlabMedium> {
+class SlabMedium final : public UniformPhaseMedium, public std::enable_shared_from_this<SlabMedium> {
  public:
-  explicit SlabMedium(const SlabSpec& s) : s_(s) {
+  explicit SlabMedium(const SlabSpec& s) : UniformPhaseMedium(s.phase), s_(s) {
     if (!(s.tau > 0 && s.tau <= 1e4)) throw std::invalid_argument("slab: tau must be in (0, 1e4]");
     if (!(s.albedo >= 0 && s.albedo <= 1)) throw std::invalid_argument("slab: albedo must be in [0, 1]");
     validatePhase(s.phase);
@@ -37,11 +37,6 @@ class SlabMedium final : public Medium, public std::enable_shared_from_this<Slab
   bool inside(const Vec3& p) const { return p.z >= -s_.tau && p.z <= 0; }
   double sigmaT(const Vec3& p) const override { return inside(p) ? 1.0 : 0.0; }
   double sigmaS(const Vec3& p) const override { return inside(p) ? s_.albedo : 0.0; }
-  double phase(const Vec3&, double c) const override { return evalPhase(s_.phase, c); }
-  double samplePhaseCos(const Vec3&, Rng& rng) const override {
-    const double u1 = rng.uniform();
-    return sky::ref::samplePhaseCos(s_.phase, u1, rng.uniform());
-  }
   // [ta, tb] clipped to the slab's z range along the ray.
   bool clip(const Ray& r, double& ta, double& tb) const {
     if (r.d.z == 0) return inside(r.o) && tb > ta;
