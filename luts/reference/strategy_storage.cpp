@@ -99,24 +99,22 @@ std::vector<StorageRow> compareStorage(const CloudSceneSpec& spec, const std::ve
     out.push_back(r);
   };
   measure("procedural", "noise volumes + weather", *procedural, procedural->memoryBytes(), 0);
-  for (double texel : grid_texels_m) {
+  // A stored representation at one resolution: built (and timed) from the spec with that knob.
+  auto measureStored = [&](const std::string& rep, double knob, const char* knob_unit, const char* elements_unit,
+                           double CloudSceneSpec::*knob_field, StrategyScene (*build)(const CloudSceneSpec&)) {
     CloudSceneSpec s = spec;
-    s.grid_texel_m = texel;
+    s.*knob_field = knob;
     const auto t0 = std::chrono::steady_clock::now();
-    const StrategyScene g = makeCloudGridScene(s);
+    const StrategyScene scene = build(s);
     std::ostringstream p;
-    p << texel << " m, " << g.elements << " texels";
-    measure("grid", p.str(), *g.problem.medium, g.problem.medium->memoryBytes(), seconds(t0));
-  }
-  for (double spacing : point_spacings_m) {
-    CloudSceneSpec s = spec;
-    s.point_spacing_m = spacing;
-    const auto t0 = std::chrono::steady_clock::now();
-    const StrategyScene ps = makeCloudPointsScene(s);
-    std::ostringstream p;
-    p << spacing << " m lattice, " << ps.elements << " particles";
-    measure("points", p.str(), *ps.problem.medium, ps.problem.medium->memoryBytes(), seconds(t0));
-  }
+    p << knob << knob_unit << scene.elements << elements_unit;
+    measure(rep, p.str(), *scene.problem.medium, scene.problem.medium->memoryBytes(), seconds(t0));
+  };
+  for (double texel : grid_texels_m)
+    measureStored("grid", texel, " m, ", " texels", &CloudSceneSpec::grid_texel_m, makeCloudGridScene);
+  for (double spacing : point_spacings_m)
+    measureStored("points", spacing, " m lattice, ", " particles", &CloudSceneSpec::point_spacing_m,
+                  makeCloudPointsScene);
   return out;
 }
 
