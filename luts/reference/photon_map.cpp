@@ -59,32 +59,12 @@ void tracePhoton(const Medium& m, const FreeFlightSampler& flight, Ray ray, doub
                  TrackStats& st, Store&& store) {
   const double threshold = rr * power;
   for (;;) {
-    const RayExtent e = m.extent(ray);
-    if (e.empty) return;
-    Flight f;
-    if (e.t_out > e.t_in) f = flight.sample(m, ray, e.t_in, e.t_out, rng, st);
-    power *= f.weight;
-    if (!(power > 0)) return;
-    Vec3 x, d;
-    if (f.collided) {
-      x = ray.at(f.t);
-      store(Photon{x, ray.d, power}, false);
-      const double sig_t = m.sigmaT(x);
-      power *= sig_t > 0 ? m.sigmaS(x) / sig_t : 0.0;
-      if (!mc::russianRoulette(power, threshold, rng)) return;
-      const double c = m.samplePhaseCos(x, rng);
-      d = mc::rotateAbout(ray.d, c, 2 * std::numbers::pi * rng.uniform());
-    } else if (e.hits_surface && m.surfaceAlbedo() > 0) {
-      x = m.onSurface(ray.at(e.t_out));
-      store(Photon{x, ray.d, power}, true);
-      power *= m.surfaceAlbedo();
-      if (!mc::russianRoulette(power, threshold, rng)) return;
-      const double u1 = rng.uniform();
-      d = mc::sampleCosineHemisphere(m.surfaceNormal(x), u1, rng.uniform());
-    } else {
-      return;
-    }
-    ray = {x, d};
+    WalkVertex v;
+    if (!nextWalkVertex(m, flight, ray, power, rng, st, v)) return;
+    store(Photon{v.x, ray.d, power}, v.surface);
+    power *= v.survival;
+    if (!mc::russianRoulette(power, threshold, rng)) return;
+    ray = {v.x, sampleWalkDirection(m, v, ray.d, rng)};
   }
 }
 

@@ -39,6 +39,43 @@ double sunTransmittance(const Medium& m, const Sun& sun, const Vec3& x, const Tr
   return est.estimate(m, r, e.t_in, e.t_out, rng, st);
 }
 
+}  // namespace
+
+bool nextWalkVertex(const Medium& m, const FreeFlightSampler& flight, const Ray& ray, double& w, Rng& rng,
+                    TrackStats& st, WalkVertex& v) {
+  const RayExtent e = m.extent(ray);
+  if (e.empty) return false;
+  Flight f;
+  if (e.t_out > e.t_in) f = flight.sample(m, ray, e.t_in, e.t_out, rng, st);
+  w *= f.weight;
+  if (!(w > 0)) return false;
+  if (f.collided) {
+    v.x = ray.at(f.t);
+    v.surface = false;
+    const double sig_t = m.sigmaT(v.x);
+    v.survival = sig_t > 0 ? m.sigmaS(v.x) / sig_t : 0.0;
+    return true;
+  }
+  if (e.hits_surface && m.surfaceAlbedo() > 0) {
+    v.x = m.onSurface(ray.at(e.t_out));
+    v.surface = true;
+    v.survival = m.surfaceAlbedo();
+    return true;
+  }
+  return false;  // escaped (or absorbed by a black ground)
+}
+
+Vec3 sampleWalkDirection(const Medium& m, const WalkVertex& v, const Vec3& d_in, Rng& rng) {
+  if (v.surface) {
+    const double u1 = rng.uniform();
+    return mc::sampleCosineHemisphere(m.surfaceNormal(v.x), u1, rng.uniform());
+  }
+  const double c = m.samplePhaseCos(v.x, rng);
+  return mc::rotateAbout(d_in, c, 2 * std::numbers::pi * rng.uniform());
+}
+
+namespace {
+
 double tracePath(const RenderProblem& pb, const FreeFlightSampler& flight, const TransmittanceEstimator& shadow,
                  double rr, Rng& rng, TrackStats& st) {
   const Medium& m = *pb.medium;
@@ -46,46 +83,20 @@ double tracePath(const RenderProblem& pb, const FreeFlightSampler& flight, const
   Ray ray = pb.camera;
   double w = 1, L = 0;
   for (int order = 1;; ++order) {
-    const RayExtent e = m.extent(ray);
-    if (e.empty) break;
-    Flight f;
-    if (e.t_out > e.t_in) f = flight.sample(m, ray, e.t_in, e.t_out, rng, st);
-    w *= f.weight;
+    WalkVertex v;
+    if (!nextWalkVertex(m, flight, ray, w, rng, st, v)) break;
+    w *= v.survival;
     if (!(w > 0)) break;
-    Vec3 x;
-    bool surface = false;
-    if (f.collided) {
-      x = ray.at(f.t);
-      const double sig_t = m.sigmaT(x);
-      w *= sig_t > 0 ? m.sigmaS(x) / sig_t : 0.0;
-    } else if (e.hits_surface && m.surfaceAlbedo() > 0) {
-      x = m.onSurface(ray.at(e.t_out));
-      surface = true;
-      w *= m.surfaceAlbedo();
+    if (v.surface) {
+      const double c = dot(m.surfaceNormal(v.x), pb.sun.to_sun);
+      if (c > 0) L += w * E * c * std::numbers::inv_pi * sunTransmittance(m, pb.sun, v.x, shadow, rng, st);
     } else {
-      break;  // escaped (or absorbed by a black ground)
-    }
-    if (!(w > 0)) break;
-    Vec3 n;
-    if (surface) {
-      n = m.surfaceNormal(x);
-      const double c = dot(n, pb.sun.to_sun);
-      if (c > 0) L += w * E * c * std::numbers::inv_pi * sunTransmittance(m, pb.sun, x, shadow, rng, st);
-    } else {
-      const double p = m.phase(x, dot(pb.sun.to_sun, ray.d));
-      if (p > 0) L += w * E * p * sunTransmittance(m, pb.sun, x, shadow, rng, st);
+      const double p = m.phase(v.x, dot(pb.sun.to_sun, ray.d));
+      if (p > 0) L += w * E * p * sunTransmittance(m, pb.sun, v.x, shadow, rng, st);
     }
     if (pb.max_orders >= 0 && order >= pb.max_orders) break;
     if (!mc::russianRoulette(w, rr, rng)) break;
-    Vec3 d;
-    if (surface) {
-      const double u1 = rng.uniform();
-      d = mc::sampleCosineHemisphere(n, u1, rng.uniform());
-    } else {
-      const double c = m.samplePhaseCos(x, rng);
-      d = mc::rotateAbout(ray.d, c, 2 * std::numbers::pi * rng.uniform());
-    }
-    ray = {x, d};
+    ray = {v.x, sampleWalkDirection(m, v, ray.d, rng)};
   }
   return L;
 }

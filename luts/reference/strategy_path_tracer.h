@@ -34,6 +34,22 @@ struct RunOptions {
   double rr_threshold = 0.1;
 };
 
+// One vertex of a random walk through the medium (the path tracer's and the photon tracer's):
+// from `ray`, a free flight over the medium's extent (w *= the flight's weight), then a collision
+// in the medium (survival sigma_s / sigma_t) or the Lambertian ground at the extent's end
+// (survival: its albedo). False where the walk ends: the ray misses the medium, w drops to 0,
+// or it escapes (or reaches a black ground).
+struct WalkVertex {
+  Vec3 x;
+  bool surface = false;
+  double survival = 0;  // the factor the weight takes for surviving the vertex
+};
+bool nextWalkVertex(const Medium& m, const FreeFlightSampler& flight, const Ray& ray, double& w, Rng& rng,
+                    TrackStats& st, WalkVertex& v);
+// The direction the walk leaves the vertex in: cosine-weighted about the ground's normal, or the
+// medium's phase function about the incident direction d_in (cos theta first, then the azimuth).
+Vec3 sampleWalkDirection(const Medium& m, const WalkVertex& v, const Vec3& d_in, Rng& rng);
+
 // Process CPU time in seconds (CLOCK_PROCESS_CPUTIME_ID: every thread of the process).
 double processCpuSeconds();
 
