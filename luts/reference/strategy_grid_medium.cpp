@@ -11,17 +11,6 @@
 
 namespace sky::ref::strategy {
 
-void trilinearTexelRange(double lo, double hi, double box_lo, double box_hi, int n, int& i0, int& i1) {
-  // Continuous coordinate s = (x - lo) / (hi - lo) n - 0.5, clamped to [0, n - 1]; a lookup at s
-  // mixes texels floor(s) and floor(s) + 1 (clamped), so [floor(s_lo), floor(s_hi) + 1].
-  auto coord = [&](double x) {
-    return std::clamp((x - box_lo) / (box_hi - box_lo) * n - 0.5, 0.0, static_cast<double>(n - 1));
-  };
-  // 1e-9 texel of slack: a coordinate on a texel centre may round to either side.
-  i0 = std::max(0, static_cast<int>(std::floor(coord(lo) - 1e-9)));
-  i1 = std::min(n - 1, static_cast<int>(std::floor(coord(hi) + 1e-9)) + 1);
-}
-
 namespace {
 
 class GridMedium;
@@ -40,9 +29,9 @@ class ExistingMinMaxGrid final : public MajorantSource {
   TrackedComponent tracked_;
 };
 
-class GridMedium final : public Medium, public std::enable_shared_from_this<GridMedium> {
+class GridMedium final : public UniformPhaseMedium, public std::enable_shared_from_this<GridMedium> {
  public:
-  explicit GridMedium(const GridSpec& s) : s_(s) {
+  explicit GridMedium(const GridSpec& s) : UniformPhaseMedium(s.phase), s_(s) {
     if (!s_.grid) throw std::invalid_argument("grid medium: no grid");
     const DensityGrid& g = *s_.grid;
     if (g.nx < 1 || g.ny < 1 || g.nz < 1 || g.values.size() != static_cast<size_t>(g.nx) * g.ny * g.nz)
@@ -61,20 +50,7 @@ class GridMedium final : public Medium, public std::enable_shared_from_this<Grid
   std::string name() const override { return "grid"; }
   double sigmaT(const Vec3& p) const override { return s_.sigma_scale * densityInGrid(*s_.grid, p); }
   double sigmaS(const Vec3& p) const override { return s_.albedo * sigmaT(p); }
-  double phase(const Vec3&, double c) const override { return evalPhase(s_.phase, c); }
-  double samplePhaseCos(const Vec3&, Rng& rng) const override {
-    const double u1 = rng.uniform();
-    return sky::ref::samplePhaseCos(s_.phase, u1, rng.uniform());
-  }
-  RayExtent extent(const Ray& ray) const override {
-    RayExtent e;
-    double a = 0, b = kInf;
-    if (!box_.clip(ray, a, b)) return e;
-    e.empty = false;
-    e.t_in = a;
-    e.t_out = b;
-    return e;
-  }
+  RayExtent extent(const Ray& ray) const override { return boxExtent(box_, ray); }
   void sigmaTBounds(const Box& b, double& lo, double& hi) const override {
     const DensityGrid& g = *s_.grid;
     lo = hi = 0;
@@ -85,13 +61,7 @@ class GridMedium final : public Medium, public std::enable_shared_from_this<Grid
     trilinearTexelRange(b.lo.y, b.hi.y, g.lo.y, g.hi.y, g.ny, j0, j1);
     trilinearTexelRange(b.lo.z, b.hi.z, g.lo.z, g.hi.z, g.nz, k0, k1);
     double mx = 0, mn = 1e300;
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i) {
-          const double v = g.values[static_cast<size_t>((k * g.ny + j) * g.nx + i)];
-          mx = std::max(mx, v);
-          mn = std::min(mn, v);
-        }
+    gridValueRange(g, i0, i1, j0, j1, k0, k1, mn, mx);
     const bool within = box_.contains(b.lo) && box_.contains(b.hi);
     hi = s_.sigma_scale * mx * (1 + 1e-12);
     lo = within ? s_.sigma_scale * mn * (1 - 1e-12) : 0.0;
@@ -131,13 +101,8 @@ void ExistingMinMaxGrid::segments(const Ray& ray, double ta, double tb, int, std
   majorantPieces(tracked_, TrackRay(ray.o, ray.d), ta, tb, pieces);
   const double s = m_->spec().sigma_scale;
   for (const MajorantPiece& p : pieces) {
-    Segment g;
-    g.t0 = p.t0;
-    g.t1 = p.t1;
-    g.hi0 = s * p.hi0;
-    g.lo0 = s * p.lo0;
-    g.exact = false;  // equal min and max still leave the trilinear blend: checked like the rest
-    out.push_back(g);
+    out.push_back(p.scaled(s));
+    out.back().exact = false;  // equal min and max still leave the trilinear blend: checked like the rest
   }
 }
 

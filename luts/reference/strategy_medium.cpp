@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grid_dda.h"
+#include "phase.h"
+
 namespace sky::ref::strategy {
 
 double Box::area() const {
@@ -10,27 +13,30 @@ double Box::area() const {
   return 2 * (a * b + b * c + c * a);
 }
 
-bool Box::clip(const Ray& r, double& t0, double& t1) const {
-  const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
-  const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0) {
-      if (o[a] < l[a] || o[a] > h[a]) return false;
-      continue;
-    }
-    double u = (l[a] - o[a]) / d[a], v = (h[a] - o[a]) / d[a];
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-  }
-  return t1 > t0;
-}
+bool Box::clip(const Ray& r, double& t0, double& t1) const { return clipToBox(lo, hi, r.o, r.d, t0, t1); }
 
 void TrackStats::merge(const TrackStats& o) {
   tentative += o.tentative;
   evaluations += o.evaluations;
   violations += o.violations;
   worst_ratio = std::max(worst_ratio, o.worst_ratio);
+}
+
+double UniformPhaseMedium::phase(const Vec3&, double cos_theta) const { return evalPhase(phase_, cos_theta); }
+
+double UniformPhaseMedium::samplePhaseCos(const Vec3&, Rng& rng) const {
+  const double u1 = rng.uniform();  // drawn first: the order of the two uniforms is fixed
+  return sky::ref::samplePhaseCos(phase_, u1, rng.uniform());
+}
+
+RayExtent boxExtent(const Box& box, const Ray& ray) {
+  RayExtent e;
+  double a = 0, b = kInf;
+  if (!box.clip(ray, a, b)) return e;
+  e.empty = false;
+  e.t_in = a;
+  e.t_out = b;
+  return e;
 }
 
 Vec3 Medium::surfaceNormal(const Vec3&) const { return {0, 0, 1}; }
