@@ -13,16 +13,27 @@ target_compile_definitions(sky_gl_tests PRIVATE SKY_DEMO_SCENES_DIR="${PROJECT_S
 set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenShadesTwelveTimesFewerAndRunsFourTimesFasterAt320x180")
 # The soak of a few minutes per backend (tests/gl/soak_test.cpp; its short version runs by default).
 set(SKY_GL_SLOW_TESTS "SoakTest.Long*:SceneMutationTest.All*")
+# The cloud passes' accuracy tests on OSMesa are slow-tier: every pass they cover (fragment and
+# compute march, reprojection, shadow map, terrain, the lighting queries) is in the golden set,
+# checked by default on both backends, and the two backends' goldens are bit-identical on this
+# Mesa (docs/golden.md). The second run cost ~100 s of CI wall time (2026-12-18).
+set(SKY_GL_OSMESA_SLOW_TESTS "CloudShadowTest.*:CloudReprojectionTest.*:CloudMarchTest.*:CloudMarchReferenceTest.*:LightingTest.*")
 foreach(backend egl osmesa)
-  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "-${SKY_GL_TIMED_TESTS}:${SKY_GL_SLOW_TESTS}"
+  set(backend_slow "${SKY_GL_SLOW_TESTS}")
+  if(backend STREQUAL "osmesa")
+    set(backend_slow "${SKY_GL_SLOW_TESTS}:${SKY_GL_OSMESA_SLOW_TESTS}")
+  endif()
+  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "-${SKY_GL_TIMED_TESTS}:${backend_slow}"
     PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" FIXTURES_REQUIRED reference_cache
     DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "${SKY_GL_TIMED_TESTS}"
-    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" RUN_SERIAL TRUE
-    DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "${SKY_GL_SLOW_TESTS}"
-    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "slow;gl" TIMEOUT 1800
-    DISCOVERY_TIMEOUT 60)
+  if(backend STREQUAL "egl")  # on OSMesa the timed test is in the slow set above
+    gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "${SKY_GL_TIMED_TESTS}"
+      PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" RUN_SERIAL TRUE
+      DISCOVERY_TIMEOUT 60)
+  endif()
+  gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "${backend_slow}"
+    PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "slow-gl" TIMEOUT 1800
+    DISCOVERY_TIMEOUT 60 FIXTURES_REQUIRED reference_cache)
 endforeach()
 
 # The EGL device platform, the fallback when surfaceless is missing, forced on.

@@ -23,13 +23,16 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # run by hand (docs/robustness.md, "Sanitizers"; with LD_PRELOAD of the DRI driver there).
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/mesa.lsan.supp"
 # The reference unit tests that take 9-320 s each under ASan (measured 2026-12-18 on 2 shared
-# cores; 1135 s of the 1165 s the whole reference label takes sanitized): left to the normal build.
+# cores; 1135 s of the 1165 s the whole reference label takes sanitized), and the strategy
+# validations that took 18-140 s each in CI's sanitizer step (240 s of test time within its 187 s at -j2):
+# left to the normal build.
 slow='^(OrdersVsPathTrace\.EarthNoonishOrdersOneAndTwo|MultipleScatteringBake\.ZenithSunGivesAnAxiallySymmetricField'
 slow+='|ScatteringOrders\.(ConservativeAtmosphereOverBlackGroundConservesEnergy|HigherOrdersAddPositiveRadianceAndConverge'
 slow+='|DeterministicAcrossThreadCounts|PhaseIntegralIsNormalisedAtEveryNode)|PathTracer\.(OrderOneMatchesSingleScatteringQuadrature'
 slow+='|StopsAtTargetRelativeError|MajorantsHoldOnPresetsAndWrongOnesFailLoudly)|DeltaTracking\..*|SlabPathTracer\.'
 slow+='(InfiniteMediumFurnaceAndEventCount|VanDeHulstTablesAsInDisort)|CloudNoise\.FullSizeBakeRanges|CloudAlbedo/.*'
-slow+='|reference\.cache_fill)$'
+slow+='|Strategies\.UnbiasedStrategiesMatchTheTruthOnEveryScene|StrategyFreeFlight\.WeightedEventDensityIsTransmittanceTimesSigma'
+slow+='|PhotonMap\.(ErrorFallsWithTheRadius|ProgressiveRadiusDrivesTheErrorDown)|reference\.cache_fill)$'
 (cd "$san" && ctest -L 'model|fuzz|reference' -LE slow -E "$slow" --output-on-failure -j"$(nproc)")
 t2=$SECONDS
 echo "sanitizer step: build $((t1 - t0)) s, tests $((t2 - t1)) s"
