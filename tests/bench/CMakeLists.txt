@@ -6,16 +6,17 @@ if(NOT GNUPLOT_EXECUTABLE)
   set(GNUPLOT_EXECUTABLE gnuplot)
 endif()
 
-add_executable(sky-bench sky_bench.cpp cloud_bench.cpp bench_io.cpp)
+add_executable(sky-bench sky_bench.cpp cloud_bench.cpp extremes_bench.cpp bench_io.cpp)
 # engine/src for loadChannelAtmosphere: the reference must see the engine's channel atmosphere,
 # exactly as the accuracy test does, so the two share one cached reference.
 target_include_directories(sky-bench PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-target_link_libraries(sky-bench PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_cli sky_warnings)
+target_link_libraries(sky-bench PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_test_extremes sky_cli sky_warnings)
 target_compile_definitions(sky-bench PRIVATE
   SKY_BENCH_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_atmosphere.gp"
   SKY_BENCH_CLOUD_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_clouds.gp"
   SKY_BENCH_CLOUD_OUT="${PROJECT_SOURCE_DIR}/docs/bench/clouds.csv"
   SKY_BENCH_GNUPLOT="${GNUPLOT_EXECUTABLE}"
+  SKY_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKY_BENCH_DEFAULT_OUT="${PROJECT_SOURCE_DIR}/docs/bench/atmosphere.csv")
 
 # Smoke test: a few rows, 2 frames, into the build tree; the CSV must have the header and >= 3

@@ -35,6 +35,7 @@
 #include "atmosphere/atmosphere_params.h"
 #include "bench_io.h"
 #include "cloud_bench.h"
+#include "extremes_bench.h"
 #include "cli_flags.h"
 #include "reference_queries.h"
 #include "sky/context.h"
@@ -47,11 +48,14 @@ namespace {
 using namespace sky::bench;
 using sky::cli::UsageError;
 
-const char* kUsage = "[--backend egl|osmesa] [--clouds] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]";
+const char* kUsage =
+    "[--backend egl|osmesa] [--clouds | --extremes] [--out FILE.csv] [--plot FILE.png] [--frames N] [--quick]";
 const char* kDescription =
     "Measures, for each atmosphere quality knob, the per-pass wall time at 640x360 and the error\n"
     "against the all-orders CPU reference; writes CSV and a PNG plot, prints a Markdown table.\n"
-    "--clouds: the same for the cloud knobs (tests/bench/cloud_bench.h).";
+    "--clouds: the same for the cloud knobs (tests/bench/cloud_bench.h).\n"
+    "--extremes: the extreme table (tests/support/extreme_table.h) on EGL and OSMesa, as the Markdown\n"
+    "section of docs/atmosphere.md on stdout (tests/bench/extremes_bench.h).";
 
 // The timing frame: sky-render's default scene (camera 100 m, heading 30, pitch 10, fov 70; sun
 // zenith 60) at 640x360.
@@ -464,7 +468,18 @@ int run(int argc, char** argv) {
   args.addInteger("--frames", "N", 1, 1000, "timed frames per row; medians are reported [1, 1000]", "5, --quick 2");
   args.addToggle("--quick", "4 rows (BF 32x8, H def, D def, D low; --clouds: 3), 2 frames each");
   args.addToggle("--clouds", "the cloud knobs instead (default --out docs/bench/clouds.csv)");
+  args.addToggle("--extremes", "the extreme table on both backends, Markdown on stdout (default --frames 3)");
   if (!args.parse(argc, argv)) return 0;
+  if (args.has("--extremes")) {
+    for (const char* f : {"--clouds", "--out", "--plot", "--quick", "--backend"}) {
+      if (args.has(f)) throw UsageError(std::string(f) + " cannot be combined with --extremes (it runs both backends)");
+    }
+    std::string command = "sky-bench";
+    for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+    const int problems = runExtremesBench({static_cast<int>(args.integer("--frames", 3)), command});
+    if (problems) std::fprintf(stderr, "sky-bench --extremes: %d problem(s): non-finite values, GL errors or failed runs\n", problems);
+    return problems ? 1 : 0;
+  }
   const sky::Backend backend = sky::parseBackend(args.text("--backend", "egl"));
   const bool quick = args.has("--quick");
   const bool clouds = args.has("--clouds");

@@ -6,13 +6,15 @@ file(GLOB SKY_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # The reference cache (SKY_REFERENCE_CACHE_DIR) comes with sky_test_reference (tests/support).
 add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
 target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_warnings GTest::gtest)
+target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_test_extremes sky_warnings
+  GTest::gtest)
 target_compile_definitions(sky_gl_tests PRIVATE SKY_DEMO_SCENES_DIR="${PROJECT_SOURCE_DIR}/demo/scenes")
 # Wall-time ratios (the reprojection's cost test) run alone: with ctest -j they would share the
 # two cores with another llvmpipe process and measure the contention, not the passes.
 set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenShadesTwelveTimesFewerAndRunsFourTimesFasterAt320x180")
-# The soak of a few minutes per backend (tests/gl/soak_test.cpp; its short version runs by default).
-set(SKY_GL_SLOW_TESTS "SoakTest.Long*:SceneMutationTest.All*")
+# The soak of a few minutes per backend (tests/gl/soak_test.cpp; its short version runs by default);
+# the extreme table's non-earth atmospheres (one reference precompute each).
+set(SKY_GL_SLOW_TESTS "SoakTest.Long*:SceneMutationTest.All*:ExtremeTableTest.Slow*")
 foreach(backend egl osmesa)
   gtest_discover_tests(sky_gl_tests TEST_PREFIX "${backend}." TEST_FILTER "-${SKY_GL_TIMED_TESTS}:${SKY_GL_SLOW_TESTS}"
     PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=${backend}" LABELS "gl" FIXTURES_REQUIRED reference_cache

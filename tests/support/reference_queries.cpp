@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "extreme_table.h"
 #include "reference/gauss_legendre.h"
 #include "reference/geometry.h"
 
@@ -93,7 +94,8 @@ std::vector<NamedQueries> allReferenceQuerySets(const ref::Atmosphere& earth) {
   return {{"sky-accuracy-earth", accuracyQueries()},
           {"lighting-earth", lightingQueries()},
           {"sky-extremes-earth", extremesQueries()},
-          {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})}};
+          {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})},
+          {extremeCacheName("earth"), extremeAtmosphereQueries(extremeTable(), "earth")}};
 }
 
 }  // namespace sky::test

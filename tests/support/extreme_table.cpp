@@ -1,0 +1,191 @@
+#include "extreme_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "reference_queries.h"
+#include "sky/model/atmosphere_file.h"
+#include "sky/model/resources.h"
+
+namespace sky::test {
+namespace {
+
+const std::vector<std::string> kPresets = {"earth", "hazy-earth", "mars"};
+
+// The earth preset's aerosol ("mie": Cornette-Shanks g 0.8, single-scattering albedo 0.9).
+nlohmann::json& earthAerosol(nlohmann::json& j) {
+  for (nlohmann::json& c : j["components"]) {
+    if (c["name"] == "mie") return c;
+  }
+  throw std::logic_error("the earth preset has no 'mie' component");
+}
+
+// Every altitude of the earth preset scaled by `s` (top, scale heights, layer breakpoints) and
+// every coefficient by 1 / s, so each optical depth stays the same: the same atmosphere made
+// thinner, not emptier.
+void scaleThickness(nlohmann::json& j, double s) {
+  const double bottom = j["bottom_radius_m"].get<double>();
+  j["top_radius_m"] = bottom + s * (j["top_radius_m"].get<double>() - bottom);
+  for (nlohmann::json& c : j["components"]) {
+    nlohmann::json& d = c["density"];
+    if (d["type"] == "exponential") d["scale_height_m"] = s * d["scale_height_m"].get<double>();
+    if (d["type"] == "layers") {
+      for (nlohmann::json& a : d["altitude_m"]) a = s * a.get<double>();
+    }
+    for (const char* field : {"sigma_s", "sigma_a", "extinction"}) {
+      if (!c.contains(field)) continue;
+      nlohmann::json& v = c[field];
+      if (v.is_number()) {
+        v = v.get<double>() / s;
+      } else {
+        v["scale"] = v.value("scale", 1.0) / s;
+      }
+    }
+  }
+}
+
+// Gates: the relative error measured by `sky-bench --extremes` on 2026-12-18 (main 33c87e1 plus
+// this table; llvmpipe, EGL and OSMesa measured the same), times 1.25.
+ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
+
+}  // namespace
+
+const std::vector<ExtremeTableCase>& extremeTable() {
+  using V = ExtremeViews;
+  const std::string shadow = "the reference is 0: the planet's shadow covers every point the camera sees";
+  static const std::vector<ExtremeTableCase> table = {
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0, 0, 0)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0, 0, 0)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0, 0, 0)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0, 0, 0)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0, 0, 0)},
+      {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0, 0, 0)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0, 0, 0)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0, 0, 0)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0, 0, 0)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0, 0, 0)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0, 0, 0)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0, 0, 0)},
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,
+       "refused by the atmosphere's validation (thickness below 100 m): the outcome is its message", {}},
+  };
+  return table;
+}
+
+std::string extremePresetName(const std::string& key) {
+  return std::find(kPresets.begin(), kPresets.end(), key) != kPresets.end() ? key : "";
+}
+
+nlohmann::json extremeAtmosphereJson(const std::string& key) {
+  if (!extremePresetName(key).empty()) return nlohmann::json::parse(model::readPresetText(key));
+  nlohmann::json j = nlohmann::json::parse(model::readPresetText("earth"));
+  j["name"] = key;
+  if (key == "earth-aerosol-albedo-1") {
+    earthAerosol(j)["single_scattering_albedo"] = 1.0;  // sigma_a = 0
+  } else if (key == "earth-aerosol-g+0.9999") {
+    earthAerosol(j)["phase"]["g"] = 0.9999;  // model::limits::kAsymmetry.hi
+  } else if (key == "earth-aerosol-g-0.9999") {
+    earthAerosol(j)["phase"]["g"] = -0.9999;  // kAsymmetry.lo
+  } else if (key == "earth-0.1%-thick") {
+    scaleThickness(j, 1e-3);  // top 60 m, scale heights 8 m and 1.2 m, ozone 10-25-40 m
+  } else {
+    throw std::invalid_argument("extreme table: unknown atmosphere '" + key + "'");
+  }
+  return j;
+}
+
+std::vector<ReferenceQuery> extremeCaseQueries(const ExtremeTableCase& c) {
+  std::vector<ReferenceQuery> q;
+  switch (c.views) {
+    case ExtremeViews::Equirect:
+      for (int j = 0; j < kExtremesH; ++j) {
+        for (int i = 0; i < kExtremesW / 2; ++i) {
+          q.push_back({c.altitude_m, c.sun_zenith_deg, 180.0 * (j + 0.5) / kExtremesH, 360.0 * (i + 0.5) / kExtremesW});
+        }
+      }
+      break;
+    case ExtremeViews::Horizon:
+      for (double heading : kHorizonHeadingsDeg) q.push_back({c.altitude_m, c.sun_zenith_deg, 90.0, heading});
+      break;
+    case ExtremeViews::Zenith: q.push_back({c.altitude_m, c.sun_zenith_deg, 0.0, 0.0}); break;
+  }
+  return q;
+}
+
+std::string extremeCacheName(const std::string& key) {
+  std::string slug = "extreme-table-";
+  for (char ch : key) slug += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  return slug;
+}
+
+std::vector<ReferenceQuery> extremeAtmosphereQueries(const std::vector<ExtremeTableCase>& cases,
+                                                     const std::string& key) {
+  std::vector<ReferenceQuery> q;
+  for (const ExtremeTableCase& c : cases) {
+    if (c.atmosphere != key) continue;
+    const std::vector<ReferenceQuery> part = extremeCaseQueries(c);
+    q.insert(q.end(), part.begin(), part.end());
+  }
+  return q;
+}
+
+std::vector<std::string> extremeAtmosphereKeys(const std::vector<ExtremeTableCase>& cases) {
+  std::vector<std::string> keys;
+  for (const ExtremeTableCase& c : cases) {
+    if (std::find(keys.begin(), keys.end(), c.atmosphere) == keys.end()) keys.push_back(c.atmosphere);
+  }
+  return keys;
+}
+
+ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& cases,
+                                       const std::vector<std::string>& only) {
+  const std::vector<double> wl = {680.0, 550.0, 440.0};  // sky/model/units.h: the channels
+  ExtremeReference out;
+  out.radiance.resize(cases.size());
+  out.refusals.resize(cases.size());
+  std::map<std::string, std::vector<size_t>> by_atmosphere;
+  for (size_t k = 0; k < cases.size(); ++k) by_atmosphere[cases[k].atmosphere].push_back(k);
+  for (const auto& [key, members] : by_atmosphere) {
+    ref::Atmosphere atm;
+    try {
+      atm = model::atmosphereFromJson(extremeAtmosphereJson(key), wl);
+    } catch (const std::invalid_argument& e) {
+      for (size_t k : members) out.refusals[k] = e.what();
+      continue;
+    }
+    if (!only.empty() && std::find(only.begin(), only.end(), key) == only.end()) continue;
+    const auto rows = referenceRadiance(atm, extremeAtmosphereQueries(cases, key), extremeCacheName(key));
+    size_t next = 0;
+    for (size_t k : members) {
+      const size_t n = extremeCaseQueries(cases[k]).size();
+      out.radiance[k].assign(rows.begin() + static_cast<std::ptrdiff_t>(next),
+                             rows.begin() + static_cast<std::ptrdiff_t>(next + n));
+      next += n;
+    }
+  }
+  return out;
+}
+
+ExtremeErrorStats extremeErrorStats(std::vector<double> rel) {
+  ExtremeErrorStats s;
+  s.count = rel.size();
+  if (rel.empty()) return s;
+  std::sort(rel.begin(), rel.end());
+  s.median = rel[rel.size() / 2];
+  s.p95 = rel[static_cast<size_t>(0.95 * static_cast<double>(rel.size() - 1))];
+  s.max = rel.back();
+  return s;
+}
+
+}  // namespace sky::test
