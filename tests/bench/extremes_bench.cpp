@@ -185,9 +185,13 @@ BackendRun runBackend(Backend backend, const std::vector<ExtremeTableCase>& tabl
   return run;
 }
 
+// Three significant digits (at least one decimal), so that a gate 25% above is never below it.
 std::string percent(double v) {
   if (std::isinf(v)) return "inf";
-  return fixed(100 * v, v < 0.01 ? 3 : 2) + "%";
+  const double p = 100 * v;
+  if (p == 0) return "0%";
+  const int decimals = std::max(1, 2 - static_cast<int>(std::floor(std::log10(p))));
+  return fixed(p, decimals) + "%";
 }
 
 std::string finiteCell(const BackendRun& run, size_t k) {
@@ -227,8 +231,8 @@ std::string runText(const char* cmd) {
   return out;
 }
 
-void printTable(const std::vector<ExtremeTableCase>& table, const BackendRun& egl, const BackendRun& osmesa,
-                const ExtremesBenchOptions& o) {
+void printTable(const std::vector<ExtremeTableCase>& table, const test::ExtremeReference& ref, const BackendRun& egl,
+                const BackendRun& osmesa, const ExtremesBenchOptions& o) {
   std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -268,13 +272,13 @@ void printTable(const std::vector<ExtremeTableCase>& table, const BackendRun& eg
       } else {
         all = fixed(r.total_ms, 1), view = fixed(r.steady_ms, 1);
         values = std::to_string(x.err.count);
-        if (x.err.count) {
+        if (ref.uncached[k]) {
+          values = "-";
+          note("reference not in the cache, not computed in this run (--cached-reference-only)");
+        } else if (x.err.count) {
           med = percent(x.err.median), p95 = percent(x.err.p95), max = percent(x.err.max);
         } else {
           note("reference max " + num(x.ref_max, 3) + ", GPU max " + num(x.gpu_max, 3) + " W m^-2 sr^-1 nm^-1");
-        }
-        if (c.not_gated.empty() && x.err.count) {
-          note("gate " + percent(c.gate.median) + " / " + percent(c.gate.p95) + " / " + percent(c.gate.max));
         }
       }
       if (osmesa.ok) {
@@ -300,10 +304,26 @@ void printTable(const std::vector<ExtremeTableCase>& table, const BackendRun& eg
 int runExtremesBench(const ExtremesBenchOptions& options) {
   const std::vector<ExtremeTableCase>& table = test::extremeTable();
   std::fprintf(stderr, "sky-bench --extremes: the reference (cached in the build tree after the first run)\n");
-  const test::ExtremeReference ref = test::extremeTableReference(table);
+  // The reference cache reports its precomputes on stdout; stdout is the doc's text here, so
+  // they go to stderr.
+  std::fflush(stdout);
+  const int saved_stdout = ::dup(1);
+  ::dup2(2, 1);
+  const test::ExtremeReference ref = test::extremeTableReference(table, {}, options.cached_reference_only);
+  std::fflush(stdout);
+  ::dup2(saved_stdout, 1);
+  ::close(saved_stdout);
   const BackendRun egl = runBackend(Backend::Egl, table, ref, options.frames);
   const BackendRun osmesa = runBackend(Backend::OSMesa, table, ref, options.frames);
-  printTable(table, egl, osmesa, options);
+  printTable(table, ref, egl, osmesa, options);
+  // Full precision, for the gates of extreme_table.cpp (measured x 1.25).
+  if (egl.ok) {
+    for (size_t k = 0; k < table.size(); ++k) {
+      const test::ExtremeErrorStats& e = egl.cases[k].outcome.err;
+      std::fprintf(stderr, "measured %-50s median %.6g p95 %.6g max %.6g (%zu values)\n", table[k].name.c_str(),
+                   e.median, e.p95, e.max, e.count);
+    }
+  }
   int problems = 0;
   for (const BackendRun* run : {&egl, &osmesa}) {
     if (!run->ok) {

@@ -21,6 +21,7 @@ inline constexpr int kExtremeTimeW = 256, kExtremeTimeH = 128;
 struct ExtremesBenchOptions {
   int frames = 3;
   std::string command;  // the command line, printed with the table
+  bool cached_reference_only = false;  // skip the atmospheres whose reference is not cached
 };
 
 // Returns the number of problems: cases with a non-finite or negative value on either backend,

@@ -469,14 +469,20 @@ int run(int argc, char** argv) {
   args.addToggle("--quick", "4 rows (BF 32x8, H def, D def, D low; --clouds: 3), 2 frames each");
   args.addToggle("--clouds", "the cloud knobs instead (default --out docs/bench/clouds.csv)");
   args.addToggle("--extremes", "the extreme table on both backends, Markdown on stdout (default --frames 3)");
+  args.addToggle("--cached-reference-only",
+                 "--extremes: report the cases whose reference is not cached yet without computing it");
   if (!args.parse(argc, argv)) return 0;
+  if (args.has("--cached-reference-only") && !args.has("--extremes")) {
+    throw UsageError("--cached-reference-only applies to --extremes only");
+  }
   if (args.has("--extremes")) {
     for (const char* f : {"--clouds", "--out", "--plot", "--quick", "--backend"}) {
       if (args.has(f)) throw UsageError(std::string(f) + " cannot be combined with --extremes (it runs both backends)");
     }
     std::string command = "sky-bench";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-    const int problems = runExtremesBench({static_cast<int>(args.integer("--frames", 3)), command});
+    const int problems =
+        runExtremesBench({static_cast<int>(args.integer("--frames", 3)), command, args.has("--cached-reference-only")});
     if (problems) std::fprintf(stderr, "sky-bench --extremes: %d problem(s): non-finite values, GL errors or failed runs\n", problems);
     return problems ? 1 : 0;
   }

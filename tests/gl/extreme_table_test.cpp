@@ -6,8 +6,8 @@
 // + 25%). Cases not gated say why in the table (the reference is 0, or the case is refused).
 //
 // Default suite: every case's finiteness; the earth cases' error (their reference is one solver
-// precompute, made by the reference.cache_fill fixture). Slow: the error of the other
-// atmospheres (hazy-earth, mars, the aerosol variants: one solver precompute each, cached).
+// precompute, made by the reference.cache_fill fixture). Slow: the error of the gated cases of
+// the other atmospheres (one solver precompute each, minutes on 2 cores, then cached).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -29,14 +29,16 @@ void expectWithinGate(const ExtremeTableCase& c, const ExtremeOutcome& o) {
   EXPECT_LE(o.err.max, c.gate.max) << c.name;
 }
 
-void print(const ExtremeTableCase& c, const ExtremeOutcome& o) {
+void print(const ExtremeTableCase& c, const ExtremeOutcome& o, bool with_reference) {
   if (!o.refused.empty()) {
     std::printf("%-48s refused: %s\n", c.name.c_str(), o.refused.c_str());
+  } else if (!with_reference) {
+    std::printf("%-48s %zu values checked (error: the slow test)\n", c.name.c_str(), o.values);
   } else if (o.err.count == 0) {
-    std::printf("%-48s %zu values finite and >= 0; not compared (reference max %.3g, GPU max %.3g)\n",
+    std::printf("%-48s %zu values checked; none compared (reference max %.3g, GPU max %.3g)\n",
                 c.name.c_str(), o.values, o.ref_max, o.gpu_max);
   } else {
-    std::printf("%-48s %zu values finite and >= 0; error median %.3f%% p95 %.3f%% max %.3f%% of %zu%s\n",
+    std::printf("%-48s %zu values checked; error median %.4g%% p95 %.4g%% max %.4g%% of %zu%s\n",
                 c.name.c_str(), o.values, 100 * o.err.median, 100 * o.err.p95, 100 * o.err.max, o.err.count,
                 c.not_gated.empty() ? "" : " (not gated)");
   }
@@ -55,7 +57,7 @@ void runTable(const std::vector<std::string>& gated_atmospheres, bool finite_for
     if (!with_reference && !finite_for_the_rest) continue;
     SCOPED_TRACE(c.name);
     const ExtremeOutcome o = runExtremeCase(renderer, c, with_reference ? ref.radiance[k] : std::vector<std::vector<double>>{});
-    print(c, o);
+    print(c, o, with_reference);
     // Refused by the model's validation exactly when refused by the engine, naming the field.
     ASSERT_EQ(o.refused.empty(), ref.refusals[k].empty()) << "engine: '" << o.refused << "', model: '"
                                                           << ref.refusals[k] << "'";
@@ -76,9 +78,13 @@ TEST_F(ExtremeTableTest, EveryCaseFiniteOrRefusedAndTheEarthCasesWithinTheirGate
 }
 
 TEST_F(ExtremeTableTest, SlowTheOtherAtmospheresWithinTheirGates) {
+  // The atmospheres other than earth with a gated case (the reference serves only the gates).
   std::vector<std::string> others;
-  for (const std::string& key : extremeAtmosphereKeys(extremeTable())) {
-    if (key != "earth") others.push_back(key);
+  for (const ExtremeTableCase& c : extremeTable()) {
+    if (c.atmosphere != "earth" && c.not_gated.empty() &&
+        std::find(others.begin(), others.end(), c.atmosphere) == others.end()) {
+      others.push_back(c.atmosphere);
+    }
   }
   runTable(others, false);
 }

@@ -54,29 +54,34 @@ ExtremeGate measured(double median, double p95, double max) { return {1.25 * med
 
 const std::vector<ExtremeTableCase>& extremeTable() {
   using V = ExtremeViews;
-  const std::string shadow = "the reference is 0: the planet's shadow covers every point the camera sees";
+  const std::string shadow =
+      "no point the camera sees is sunlit: the reference is at most 3.8e-14 (2e-13 of the noon sky's brightest "
+      "value, zero to rounding) and the GPU 0, so the relative error (100%) says nothing";
+  // The error of these is not measured yet: their reference is one solver precompute each (over
+  // 5 CPU minutes here for g = +-0.9999); `sky-bench --extremes` computes it, then set the gate.
+  const std::string pending = "not gated yet: its error is not measured (run sky-bench --extremes)";
   static const std::vector<ExtremeTableCase> table = {
-      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0, 0, 0)},
-      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0, 0, 0)},
-      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0, 0, 0)},
-      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0, 0, 0)},
-      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0, 0, 0)},
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.004175, 0.05758, 0.05758)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.1989, 0.6294, 1.021)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(1.304, 1.934, 3.191)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(2.776, 5.986, 11.39)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00166, 0.007229, 0.01309)},
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
-      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0, 0, 0)},
-      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0, 0, 0)},
-      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0, 0, 0)},
-      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0, 0, 0)},
-      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0, 0, 0)},
-      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0, 0, 0)},
-      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0, 0, 0)},
-      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, "", measured(0, 0, 0)},
-      {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, "", measured(0, 0, 0)},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.003665, 0.006588, 0.01628)},
+      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.004709, 0.005791, 0.01553)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.003503, 0.004682, 0.005254)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00473, 0.005492, 0.009415)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.004263, 0.00721, 0.2607)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.4208, 0.449, 0.4507)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.1603, 0.4832, 0.5043)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.2739, 0.2938, 0.2943)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.004443, 0.004443, 0.006007)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.3719, 0.3719, 0.4094)},
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, pending, {}},
+      {"mars preset", "mars", 0, 60, V::Equirect, pending, {}},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.003796, 0.007085, 0.01715)},
+      {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, pending, {}},
+      {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, pending, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,
        "refused by the atmosphere's validation (thickness below 100 m): the outcome is its message", {}},
   };
@@ -129,11 +134,23 @@ std::string extremeCacheName(const std::string& key) {
   return slug;
 }
 
+// The index of an earth equirect case in sky_extremes_test's kExtremeCases (the same grid, so
+// its reference rows come from that test's cache file), or -1.
+static int sharedWithSkyExtremes(const ExtremeTableCase& c) {
+  if (c.atmosphere != "earth" || c.views != ExtremeViews::Equirect) return -1;
+  for (size_t k = 0; k < kExtremeCases.size(); ++k) {
+    if (kExtremeCases[k].altitude_m == c.altitude_m && kExtremeCases[k].sun_zenith_deg == c.sun_zenith_deg) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
 std::vector<ReferenceQuery> extremeAtmosphereQueries(const std::vector<ExtremeTableCase>& cases,
                                                      const std::string& key) {
   std::vector<ReferenceQuery> q;
   for (const ExtremeTableCase& c : cases) {
-    if (c.atmosphere != key) continue;
+    if (c.atmosphere != key || sharedWithSkyExtremes(c) >= 0) continue;
     const std::vector<ReferenceQuery> part = extremeCaseQueries(c);
     q.insert(q.end(), part.begin(), part.end());
   }
@@ -149,11 +166,12 @@ std::vector<std::string> extremeAtmosphereKeys(const std::vector<ExtremeTableCas
 }
 
 ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& cases,
-                                       const std::vector<std::string>& only) {
+                                       const std::vector<std::string>& only, bool cached_only) {
   const std::vector<double> wl = {680.0, 550.0, 440.0};  // sky/model/units.h: the channels
   ExtremeReference out;
   out.radiance.resize(cases.size());
   out.refusals.resize(cases.size());
+  out.uncached.assign(cases.size(), false);
   std::map<std::string, std::vector<size_t>> by_atmosphere;
   for (size_t k = 0; k < cases.size(); ++k) by_atmosphere[cases[k].atmosphere].push_back(k);
   for (const auto& [key, members] : by_atmosphere) {
@@ -165,9 +183,25 @@ ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& case
       continue;
     }
     if (!only.empty() && std::find(only.begin(), only.end(), key) == only.end()) continue;
-    const auto rows = referenceRadiance(atm, extremeAtmosphereQueries(cases, key), extremeCacheName(key));
+    const std::vector<ReferenceQuery> queries = extremeAtmosphereQueries(cases, key);
+    const bool shares = std::any_of(members.begin(), members.end(),
+                                    [&](size_t k) { return sharedWithSkyExtremes(cases[k]) >= 0; });
+    if (cached_only && (!referenceCached(atm, queries, extremeCacheName(key)) ||
+                        (shares && !referenceCached(atm, extremesQueries(), "sky-extremes-earth")))) {
+      for (size_t k : members) out.uncached[k] = true;
+      continue;
+    }
+    const auto rows = referenceRadiance(atm, queries, extremeCacheName(key));
+    std::vector<std::vector<double>> shared;
+    const size_t per_case = static_cast<size_t>(kExtremesH * (kExtremesW / 2));
     size_t next = 0;
     for (size_t k : members) {
+      if (const int s = sharedWithSkyExtremes(cases[k]); s >= 0) {
+        if (shared.empty()) shared = referenceRadiance(atm, extremesQueries(), "sky-extremes-earth");
+        const auto from = shared.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(s) * per_case);
+        out.radiance[k].assign(from, from + static_cast<std::ptrdiff_t>(per_case));
+        continue;
+      }
       const size_t n = extremeCaseQueries(cases[k]).size();
       out.radiance[k].assign(rows.begin() + static_cast<std::ptrdiff_t>(next),
                              rows.begin() + static_cast<std::ptrdiff_t>(next + n));

@@ -63,19 +63,24 @@ std::vector<ReferenceQuery> extremeCaseQueries(const ExtremeTableCase& c);
 
 // The reference radiance (the converged all-orders solver, through the reference cache) for
 // every case: result[k][q][channel] for case k, query q. One solver per atmosphere, its cases'
-// queries in one cache file "extreme-table-<key>". A case whose atmosphere the model refuses gets
+// queries in one cache file "extreme-table-<key>"; the earth equirect cases that
+// sky_extremes_test also has (kExtremeCases) read that test's rows ("sky-extremes-earth"). A case whose atmosphere the model refuses gets
 // no rows and its message in `refusals[k]` (empty otherwise). With `only` non-empty, the solver
 // runs for those atmosphere keys only (the others get no rows; refusals are found for all).
+// With `cached_only`, an atmosphere whose answer is not in the cache is skipped too (its cases
+// get no rows and `uncached[k]` true) instead of running its solver.
 struct ExtremeReference {
   std::vector<std::vector<std::vector<double>>> radiance;
   std::vector<std::string> refusals;
+  std::vector<bool> uncached;
 };
 ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& cases,
-                                       const std::vector<std::string>& only = {});
+                                       const std::vector<std::string>& only = {}, bool cached_only = false);
 // The table's atmosphere keys, each once, in table order.
 std::vector<std::string> extremeAtmosphereKeys(const std::vector<ExtremeTableCase>& cases);
 
-// The query sets of the table's atmosphere `key` for the cache fixture (reference_cache_fill).
+// The queries of "extreme-table-<key>" (the cases of `key` not shared with kExtremeCases), for
+// the cache fixture (reference_cache_fill).
 std::vector<ReferenceQuery> extremeAtmosphereQueries(const std::vector<ExtremeTableCase>& cases,
                                                      const std::string& key);
 std::string extremeCacheName(const std::string& key);

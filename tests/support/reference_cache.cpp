@@ -89,6 +89,11 @@ std::vector<std::vector<double>> referenceRadiance(const ref::Atmosphere& atm,
   return out;
 }
 
+bool referenceCached(const ref::Atmosphere& atm, const std::vector<ReferenceQuery>& queries, const std::string& name) {
+  std::vector<std::vector<double>> rows;
+  return readCache(cacheFile(atm, queries, name), queries.size(), atm.wavelengths_nm.size(), rows);
+}
+
 size_t fillReferenceCache(const ref::Atmosphere& atm, const std::vector<NamedQueries>& sets) {
   std::unique_ptr<ref::ScatteringOrdersSolver> solver;
   size_t answered = 0;

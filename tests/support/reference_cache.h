@@ -19,6 +19,9 @@ std::vector<std::vector<double>> referenceRadiance(const ref::Atmosphere& atm,
                                                    const std::vector<ReferenceQuery>& queries,
                                                    const std::string& name);
 
+// Whether the cache holds the answer (referenceRadiance would then only read it).
+bool referenceCached(const ref::Atmosphere& atm, const std::vector<ReferenceQuery>& queries, const std::string& name);
+
 struct NamedQueries;  // reference_queries.h
 // Answers every set not yet cached with one shared solver; returns how many it answered.
 size_t fillReferenceCache(const ref::Atmosphere& atm, const std::vector<NamedQueries>& sets);
