@@ -206,7 +206,7 @@ std::string finiteCell(const BackendRun& run, size_t k) {
 }
 
 std::string camera(double m) {
-  if (m < 1) return fixed(1000 * m, 0) + " mm";
+  if (m > 0 && m < 1) return fixed(1000 * m, 0) + " mm";
   if (m < 1000) return fixed(m, 0) + " m";
   return fixed(m / 1000, 0) + " km";
 }
@@ -254,7 +254,7 @@ void printTable(const std::vector<ExtremeTableCase>& table, const test::ExtremeR
               test::kExtremesW, test::kExtremesH, test::kExtremesW / 2 * test::kExtremesH,
               test::kHorizonHeadingsDeg.size(), test::kPointViewSize, test::kPointViewSize, kExtremeTimeW,
               kExtremeTimeH, kExtremeTimeW * kExtremeTimeH, o.frames);
-  std::printf("Measured %s, commit %s%s, %s (%s); 1-minute load average at the end %s on 2 cores. Command: `%s`\n\n",
+  std::printf("Measured %s, commit %s%s, EGL: %s, OSMesa: %s; load average (1, 5, 15 min) at the end %s on 2 cores. Command: `%s`\n\n",
               date, commit.empty() ? "unknown" : commit.c_str(), dirty ? " + uncommitted changes" : "",
               egl.renderer.c_str(), osmesa.renderer.c_str(), load.c_str(), o.command.c_str());
   std::printf("| case | atmosphere | camera | sun | views | values | median | p95 | max | finite EGL | finite OSMesa "
