@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "extreme_table.h"
 #include "reference/gauss_legendre.h"
 #include "reference/geometry.h"
 
@@ -142,7 +143,8 @@ std::vector<NamedQueries> allReferenceQuerySets(const ref::Atmosphere& earth) {
           {"sky-extremes-earth", extremesQueries()},
           {"sky-twilight-earth", twilightQueries()},
           {"sky-limb-earth", limbQueries(earth.bottom_radius_m)},
-          {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})}};
+          {"aerial-perspective-earth", aerialQueries(earth, AerialCase{})},
+          {extremeCacheName("earth"), extremeAtmosphereQueries(extremeTable(), "earth")}};
 }
 
 }  // namespace sky::test
