@@ -23,7 +23,13 @@ LutImage bakeSkyViewLut(const ScatteringOrdersSolver& solver, int width, int hei
     const int x = static_cast<int>(i % width), y = static_cast<int>(i / width);
     const model::lut::vec2 uv((x + 0.5) / width, (y + 0.5) / height);
     const model::lut::vec2 theta_phi = model::lut::skyViewZenithAzimuthFromUv(atm.bottom_radius_m, r0, uv, size);
-    const ViewQuery q{altitude_m, sun_zenith, std::clamp(theta_phi.x, 0.0, std::numbers::pi), theta_phi.y};
+    // The rows next to the horizon hold its sky and ground limits (lut_mapping.glsl): nudged by
+    // 1e-9 rad to their side, so the solver classifies the tangent ray as the row means it.
+    const int n_sky = height / 2;
+    double theta = theta_phi.x;
+    if (y == n_sky - 1) theta -= 1e-9;
+    if (y == n_sky) theta += 1e-9;
+    const ViewQuery q{altitude_m, sun_zenith, std::clamp(theta, 0.0, std::numbers::pi), theta_phi.y};
     const Spectrum L = solver.radiance(q).radiance;
     for (size_t w = 0; w < nw; ++w) img.values[i * nw + w] = L[w];
   });

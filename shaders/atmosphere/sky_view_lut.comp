@@ -42,7 +42,15 @@ void main() {
   const float mu_s = view.sun_direction.z;
   const vec3 s = vec3(sqrt(max(1.0 - mu_s * mu_s, 0.0)), 0.0, mu_s);
   bool hits_ground;
-  const float D = viewRayLength(r0, h0, mu, hits_ground);
+  float D = viewRayLength(r0, h0, mu, hits_ground);
+  // The rows next to the horizon hold its two limits (lut_mapping.glsl): the half decides, not
+  // the rounding of a ray at exactly theta_h.
+  const bool ground_half = texel.y >= size.y / 2;
+  if (hits_ground != ground_half) {
+    hits_ground = ground_half;
+    D = ground_half ? sqrt(max(h0 * (r0 + Rg), 0.0))  // to the tangent point
+                    : distanceToTopFromInside(r0, mu, h0 - (atmosphere.top_radius - Rg), atmosphere.top_radius);
+  }
   const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, params.ray_steps);
   vec3 radiance = m.radiance;
   if (hits_ground) {

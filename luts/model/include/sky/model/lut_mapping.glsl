@@ -131,12 +131,21 @@ LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 siz
 }
 
 // Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r: u = azimuth from the
-// sun / (2 pi), wrapping (the texture repeats in u, so the wrap has no seam); v non-linear in the
-// view zenith angle theta so that texels crowd at the horizon: with the horizon at
-// theta_h = pi - beta, beta = acos(sqrt(r^2 - Rg^2) / r),
-//   above (theta < theta_h): v = 0.5 (1 - sqrt(1 - theta / theta_h))
-//   below:                   v = 0.5 (1 + sqrt((theta - theta_h) / beta))
-// and v texel-centred, so the zenith and the nadir sit on texel centres.
+// sun / (2 pi), wrapping (the texture repeats in u, so the wrap has no seam); rows non-linear in
+// the view zenith angle theta so that texels crowd at the horizon, with the horizon at
+// theta_h = pi - beta, beta = acos(sqrt(r^2 - Rg^2) / r):
+//   sky, rows 0 .. n_s - 1 (n_s = floor(H / 2)):  s = 1 - sqrt(1 - theta / theta_h) in [0, 1]
+//     from the zenith to the horizon, at row coordinate s (n_s - 1);
+//   ground, rows n_s .. H - 1: g = sqrt((theta - theta_h) / beta) in [0, 1] from the horizon to
+//     the nadir, at row coordinate n_s + g (H - n_s - 1).
+// Each half is texel-centred on its own: the zenith, both sides of the horizon and the nadir sit
+// on texel centres, and no lookup falls between the halves, so bilinear filtering never mixes a
+// sky texel with a ground texel across the horizon's discontinuity (one texel-centred axis over
+// both halves put the horizon between two rows: a view exactly at the horizon came out 42% off,
+// and the ground seen from 1 km just below it took light from the sky row above). A view exactly
+// at the horizon (theta = theta_h, a tangent ray) is a sky view. The bakes evaluate row n_s - 1 as
+// the horizon's sky limit and row n_s as its ground limit (the tangent ray that touches the
+// ground), whatever float rounding says of a ray at exactly theta_h.
 LUT_FN Number skyViewHorizonZenith(Number Rg, Number r) {
   const Number cos_beta = sqrt(max((r - Rg) * (r + Rg), 0.0)) / r;
   return 3.14159265358979 - acos(clamp(cos_beta, -1.0, 1.0));
@@ -144,22 +153,24 @@ LUT_FN Number skyViewHorizonZenith(Number Rg, Number r) {
 LUT_FN vec2 skyViewUvFromZenithAzimuth(Number Rg, Number r, Number theta, Number phi, vec2 size) {
   const Number theta_h = skyViewHorizonZenith(Rg, r);
   const Number beta = 3.14159265358979 - theta_h;
-  Number v = 0.0;
-  if (theta < theta_h) v = 0.5 * (1.0 - sqrt(max(1.0 - theta / theta_h, 0.0)));
-  else v = 0.5 * (1.0 + sqrt(clamp((theta - theta_h) / max(beta, 1e-6), 0.0, 1.0)));
+  const Number n_s = floor(0.5 * size.y);
+  Number row = 0.0;
+  if (theta <= theta_h) row = (1.0 - sqrt(max(1.0 - theta / theta_h, 0.0))) * (n_s - 1.0);
+  else row = n_s + sqrt(clamp((theta - theta_h) / max(beta, 1e-6), 0.0, 1.0)) * (size.y - n_s - 1.0);
   const Number u = phi / (2.0 * 3.14159265358979);
-  return vec2(u - floor(u), texelCoordFromUnit(v, size.y));
+  return vec2(u - floor(u), (row + 0.5) / size.y);
 }
 LUT_FN vec2 skyViewZenithAzimuthFromUv(Number Rg, Number r, vec2 uv, vec2 size) {
   const Number theta_h = skyViewHorizonZenith(Rg, r);
   const Number beta = 3.14159265358979 - theta_h;
-  const Number v = unitFromTexelCoord(uv.y, size.y);
+  const Number n_s = floor(0.5 * size.y);
+  const Number row = uv.y * size.y - 0.5;
   Number theta = 0.0;
-  if (v < 0.5) {
-    const Number a = 1.0 - 2.0 * v;
+  if (row < n_s - 0.5) {
+    const Number a = 1.0 - clamp(row / (n_s - 1.0), 0.0, 1.0);
     theta = theta_h * (1.0 - a * a);
   } else {
-    const Number b = 2.0 * v - 1.0;
+    const Number b = clamp((row - n_s) / (size.y - n_s - 1.0), 0.0, 1.0);
     theta = theta_h + beta * b * b;
   }
   return vec2(theta, 2.0 * 3.14159265358979 * uv.x);
