@@ -90,11 +90,12 @@ int run(int argc, char** argv) {
   for (const std::string& o : outs) {
     const bool png = sky::cli::Flags::extensionIs(o, ".png");
     try {
-      sky::writeImageFile(o, png ? renderer.readTonemapped() : renderer.readRadiance());
+      sky::writeImageFile(o, png ? renderer.readTonemapped() : sky::withDisplayColour(renderer.readRadiance()));
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--out ") + e.what());
     }
-    std::printf("  wrote %s (%s)\n", o.c_str(), png ? "tone-mapped sRGB, 8-bit" : "float, W m^-2 sr^-1 nm^-1");
+    std::printf("  wrote %s (%s)\n", o.c_str(), png ? "tone-mapped sRGB, 8-bit"
+                                               : "float: R,G,B W m^-2 sr^-1 nm^-1 at 680/550/440 nm; srgb.R,G,B linear sRGB, Y in cd m^-2");
   }
   if (context->glErrorCount() != 0) {
     std::fprintf(stderr, "sky-render: %d GL error(s) during the frame\n", context->glErrorCount());

@@ -13,6 +13,7 @@ std::unique_ptr<ArgParser> makeIrradianceFlags();
 std::unique_ptr<ArgParser> makeSlabFlags();
 std::unique_ptr<ArgParser> makeLutFlags();
 std::unique_ptr<ArgParser> makeImageFlags();
+std::unique_ptr<ArgParser> makeColourFlags();
 
 // sky-ref radiance: sky radiance in one or many directions (radiance_command.cpp).
 int runRadianceCommand(int argc, char** argv);
@@ -26,5 +27,7 @@ int runLutCommand(int argc, char** argv);
 int runImageCommand(int argc, char** argv);
 // sky-ref strategies: the participating-media strategies side by side (strategies_command.cpp).
 int runStrategiesCommand(int argc, char** argv);
+// sky-ref colour: the colour reference (CIE XYZ at 48 wavelengths and the channel samples; colour_command.cpp).
+int runColourCommand(int argc, char** argv);
 
 }  // namespace sky::ref::tools

@@ -30,6 +30,8 @@ const Subcommand kSubcommands[] = {
      sky::ref::tools::runImageCommand},
     {"strategies", "every participating-media strategy on the comparison scenes: error against time (CSV, plots)",
      sky::ref::tools::runStrategiesCommand},
+    {"colour", "the colour reference: CIE 1931 XYZ from 48 wavelengths and the channel samples, for fixed views",
+     sky::ref::tools::runColourCommand},
 };
 
 void printHelp() {

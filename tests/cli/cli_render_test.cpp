@@ -2,6 +2,7 @@
 // complete, stats JSON with the plan, and EGL and OSMesa agreeing on the same image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "sky/image.h"
+#include "sky/lighting.h"
 
 namespace {
 
@@ -43,6 +45,31 @@ TEST_F(CliRenderTest, WritesExrPngAndStats) {
   const sky::Image exr = sky::readImageFile(path("a.exr"));
   EXPECT_EQ(exr.width, 96);
   EXPECT_EQ(exr.height, 48);
+  // The radiance (R, G, B at 680, 550, 440 nm) and the displayed colour (srgb.*: linear sRGB,
+  // Y in cd m^-2) = radianceToLinearSrgb() of the radiance, pixel by pixel.
+  ASSERT_EQ(exr.channels, 6);
+  ASSERT_EQ(exr.channel_names.size(), 6u);
+  int at[6];
+  const char* names[6] = {"R", "G", "B", "srgb.R", "srgb.G", "srgb.B"};
+  for (int k = 0; k < 6; ++k) {
+    at[k] = -1;
+    for (int c = 0; c < 6; ++c)
+      if (exr.channel_names[static_cast<size_t>(c)] == names[k]) at[k] = c;
+    ASSERT_GE(at[k], 0) << names[k];
+  }
+  const glm::dmat3 m = sky::radianceToLinearSrgb();
+  double max_rel = 0;
+  for (int y = 0; y < exr.height; ++y) {
+    for (int x = 0; x < exr.width; ++x) {
+      const glm::dvec3 L(exr.at(x, y, at[0]), exr.at(x, y, at[1]), exr.at(x, y, at[2]));
+      const glm::dvec3 want = m * L;
+      for (int c = 0; c < 3; ++c) {
+        const double got = exr.at(x, y, at[3 + c]);
+        max_rel = std::max(max_rel, std::abs(got - want[c]) / std::max(std::abs(want[c]), 1e-6));
+      }
+    }
+  }
+  EXPECT_LE(max_rel, 1e-5);  // float rounding of a 3-term sum
   const sky::Image png = sky::readImageFile(path("a.png"));
   EXPECT_EQ(png.width, 96);
   std::ifstream in(path("s.json"));

@@ -8,6 +8,8 @@ namespace sky {
 struct Image {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // row-major, interleaved channels
+  // Names of the channels in files (EXR); empty: the format's defaults (R, G, B, A, ...).
+  std::vector<std::string> channel_names;
   float at(int x, int y, int c) const {
     return pixels[(static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) *
                       static_cast<size_t>(channels) + static_cast<size_t>(c)];
@@ -21,5 +23,12 @@ struct Image {
 // disk) throws std::invalid_argument naming the path; an inconsistent image std::runtime_error.
 void writeImageFile(const std::string& path, const Image& image);
 Image readImageFile(const std::string& path);  // float pixels, any format OpenImageIO reads
+
+// A radiance image (RGB = W m^-2 sr^-1 nm^-1 at 680, 550, 440 nm) with the colour the tone
+// mapping displays appended: channels R, G, B (the radiance, unchanged) and srgb.R, srgb.G,
+// srgb.B = radianceToLinearSrgb() (sky/lighting.h) applied per pixel: linear sRGB (IEC 61966-2-1
+// primaries, D65 white, no transfer curve) scaled so that Y is luminance in cd m^-2, before the
+// exposure and the tone curve (the PNG is sRGB-encode(ACES(exposure * srgb))).
+Image withDisplayColour(const Image& radiance);
 
 }  // namespace sky

@@ -47,9 +47,10 @@ struct HostLightingResources {
 };
 
 // The matrix that takes the engine's channel radiance (680, 550, 440 nm samples) to linear sRGB
-// scaled so that Y is luminance in cd m^-2 (the three samples read as a piecewise-linear
-// spectrum, integrated with the CIE 1931 2-degree functions): what the engine's tone mapping
-// applies first, and what a host's own tone mapping needs (column-major, glm).
+// scaled so that Y is luminance in cd m^-2 (a 3x3 fitted by least squares to the CPU reference's
+// sky spectra at 48 wavelengths through the CIE 1931 2-degree functions; its error against the
+// full spectrum: docs/atmosphere.md, "Colour"): what the engine's tone mapping applies first, and
+// what a host's own tone mapping needs (column-major, glm).
 glm::dmat3 radianceToLinearSrgb();
 
 // GLSL 4.50 the host pastes after its #version line: uniforms sky_aerial_inscatter,

@@ -8,6 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "post/spectral_to_srgb.h"
 #include "sky/model/output_file.h"
 
 namespace sky {
@@ -39,6 +40,11 @@ void writeImageFile(const std::string& path, const Image& image) {
   OIIO::ImageSpec spec(image.width, image.height, image.channels,
                        is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   if (is_exr) spec.attribute("compression", "zip");
+  if (!image.channel_names.empty()) {
+    if (image.channel_names.size() != static_cast<size_t>(image.channels))
+      throw std::runtime_error(path + ": one channel name per channel");
+    spec.channelnames = image.channel_names;
+  }
   errno = 0;
   if (!out->open(file.tempPath(), spec)) {
     (void)out->geterror();  // OpenImageIO's text stays out of the message
@@ -61,12 +67,35 @@ Image readImageFile(const std::string& path) {
   img.width = spec.width;
   img.height = spec.height;
   img.channels = spec.nchannels;
+  img.channel_names = spec.channelnames;
   img.pixels.resize(static_cast<size_t>(img.width) * img.height * img.channels);
   if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
     throw std::runtime_error(path + ": read failed (" + in->geterror() + ")");
   }
   in->close();
   return img;
+}
+
+Image withDisplayColour(const Image& radiance) {
+  if (radiance.channels != 3 ||
+      radiance.pixels.size() != static_cast<size_t>(radiance.width) * radiance.height * 3)
+    throw std::runtime_error("withDisplayColour: needs a 3-channel radiance image");
+  const SpectralToSrgb m = channelSpectralToSrgb();
+  Image out;
+  out.width = radiance.width;
+  out.height = radiance.height;
+  out.channels = 6;
+  out.channel_names = {"R", "G", "B", "srgb.R", "srgb.G", "srgb.B"};
+  const size_t n = static_cast<size_t>(radiance.width) * static_cast<size_t>(radiance.height);
+  out.pixels.resize(n * 6);
+  for (size_t p = 0; p < n; ++p) {
+    const float* in = &radiance.pixels[p * 3];
+    float* o = &out.pixels[p * 6];
+    for (int c = 0; c < 3; ++c) o[c] = in[c];
+    for (int r = 0; r < 3; ++r)
+      o[3 + r] = static_cast<float>(m.m[r][0] * in[0] + m.m[r][1] * in[1] + m.m[r][2] * in[2]);
+  }
+  return out;
 }
 
 }  // namespace sky

@@ -1,9 +1,10 @@
 #pragma once
 // Conversion of the three channel samples of spectral radiance (680, 550, 440 nm) to linear
-// sRGB whose Y is luminance (cd m^-2): the spectrum is taken as the piecewise-linear
-// interpolation of the three samples (constant beyond them) over 360-830 nm, then
-// XYZ = 683 int L(lambda) {xbar, ybar, zbar} dlambda with the CIE 1931 2-degree functions, and
-// sRGB = M_XYZ->sRGB XYZ (IEC 61966-2-1, D65). Linear in the samples, hence a 3x3 matrix.
+// sRGB whose Y is luminance (cd m^-2): XYZ = M L with the 3x3 matrix M fitted by least squares
+// to the CPU reference's sky spectra at 48 wavelengths converted through CIE 1931
+// (sky/model/channel_colour.h: fittedChannelToXyz(), from luts/data/sky_colour_reference.csv),
+// then sRGB = M_XYZ->sRGB XYZ (IEC 61966-2-1, D65). Its error against the full spectrum and that
+// of the piecewise-linear reconstruction it replaced: docs/atmosphere.md, section "Colour".
 namespace sky {
 
 struct SpectralToSrgb {
