@@ -93,6 +93,53 @@ struct Gate {
 constexpr double kMargin = 1.25;
 constexpr Gate kMeasured = {0.00827, 0.0170, 0.0673, 1.184, 4.328, 10.23};
 
+// The alternative measured beside it (not in the engine): one fit per fit-set sun zenith, the
+// matrix interpolated linearly in sun zenith (held beyond the ends), as a renderer would set it
+// once per frame. Each eval view is converted with its scene's interpolated matrix.
+TEST(ChannelColour, SunZenithDependentMatrixOnTheEvalSet) {
+  std::vector<double> suns;
+  std::vector<ChannelMatrix> fits;
+  for (const ColourSample& s : fitSamples(reference()))
+    if (std::find(suns.begin(), suns.end(), s.sun_zenith_deg) == suns.end()) suns.push_back(s.sun_zenith_deg);
+  std::sort(suns.begin(), suns.end());
+  for (double sun : suns) fits.push_back(fitChannelToXyz(select("fit", "sky", sun)));
+  auto matrixAt = [&](double sun) {
+    if (sun <= suns.front()) return fits.front();
+    if (sun >= suns.back()) return fits.back();
+    size_t k = 0;
+    while (suns[k + 1] < sun) ++k;
+    const double t = (sun - suns[k]) / (suns[k + 1] - suns[k]);
+    ChannelMatrix m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.m[r][c] = (1 - t) * fits[k].m[r][c] + t * fits[k + 1].m[r][c];
+    return m;
+  };
+  // Scene by scene (its matrix, its white), the per-view errors pooled over the eval set.
+  std::vector<double> lum, de;
+  for (double sun : kEvalSuns) {
+    const ChannelMatrix m = matrixAt(sun);
+    for (double alt : kCameras) {
+      const std::vector<ColourSample> v = select("eval", "sky", sun, alt);
+      double white = 0;
+      for (const ColourSample& s : v) white = std::max(white, s.xyz.y);
+      for (const ColourSample& s : v) {
+        const ViewError e = viewError(m, s, white);
+        lum.push_back(std::abs(e.luminance));
+        de.push_back(e.ciede2000);
+      }
+    }
+  }
+  const Quantiles l = quantiles(lum), d = quantiles(de);
+  std::printf("sun-zenith-dependent matrix (fits at %zu sun angles), eval set: luminance |err| median %.2f%%  p95 %.2f%%  "
+              "max %.2f%%  CIEDE2000 median %.2f  p95 %.2f  max %.2f\n",
+              suns.size(), 100 * l.median, 100 * l.p95, 100 * l.max, d.median, d.p95, d.max);
+  // Measured 2026-12-18 (docs/atmosphere.md, "Colour"), 25% margin: it is the better conversion
+  // the engine could adopt, so its figures are kept from drifting too.
+  EXPECT_LE(l.median, 1.25 * 0.00050);
+  EXPECT_LE(d.p95, 1.25 * 1.96);
+  EXPECT_LE(d.max, 1.25 * 4.70);
+}
+
 TEST(ChannelColour, FittedMatrixMeetsTheMeasuredColourErrorOnTheEvalSet) {
   const ChannelMatrix pl = piecewiseLinearChannelToXyz();
   const ChannelMatrix& fit = fittedChannelToXyz();
