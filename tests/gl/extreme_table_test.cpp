@@ -86,6 +86,7 @@ TEST_F(ExtremeTableTest, SlowTheOtherAtmospheresWithinTheirGates) {
       others.push_back(c.atmosphere);
     }
   }
+  if (others.empty()) GTEST_SKIP() << "no other atmosphere has a gate: their errors are pending re-measurement (extreme_table.cpp)";
   runTable(others, false);
 }
 

@@ -34,13 +34,16 @@ struct Thresholds {
   double median, p95, max, low_abs;
 };
 // One per case of lutTestSpec().sky_views.
-// Test quality (48x28, multiple scattering 8x8), measured 2026-12-18 (EGL; OSMesa within 0.1%
-// of these): 100 m / 30 deg median 0.75%, p95 3.8%, max 4.9%; 1 km / 80 deg 2.0%, 4.8%, 6.8%;
-// 10 km / 94 deg (twilight) 8.9%, 45%, 60% (it was 325%, 576%, 923% before the twilight changes:
-// the planet's shadow on the march, the log-encoded LUTs, the disc-averaged sun); below 1e-4 of
-// the max: 0. Bounds: the daytime ones as before (measured then with ~25% headroom, still met);
-// twilight: measured x 1.25 (margin for the drivers' float differences).
-constexpr Thresholds kTestQuality[3] = {{0.012, 0.045, 0.058, 1e-4}, {0.029, 0.056, 0.085, 1e-4}, {0.111, 0.56, 0.75, 1e-4}};
+// Test quality (48x28, multiple scattering 8x8), measured 2026-12-18 (EGL; OSMesa the same) with
+// the horizon-split maps and the sky-view rows texel-centred per half: 100 m / 30 deg median
+// 0.81%, p95 3.8%, max 4.9%; 1 km / 80 deg 4.0%, 10.3%, 13.0%; 10 km / 94 deg (twilight) 6.7%,
+// 26%, 31% (325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0. The 1 km / 80
+// deg case was 2.0 / 4.8 / 6.8% with the earlier maps: at this size the multiple-scattering LUT
+// has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at the ground) against a sqrt axis's 0.016,
+// 0.14, 0.39, 0.77, and the sun at mu_s 0.17 falls in its widest gap; at the default size (16
+// day texels) SkyAccuracyTest's day sky is 0.19 / 0.65 / 2.15% (0.20 / 0.99 / 2.30% with the
+// earlier maps). Bounds: measured x 1.25.
+constexpr Thresholds kTestQuality[3] = {{0.012, 0.048, 0.062, 1e-4}, {0.050, 0.129, 0.163, 1e-4}, {0.084, 0.33, 0.39, 1e-4}};
 // Default quality (192x108, multiple scattering 32x32), measured: 0.35%, 1.6%, 2.4%; 0.69%, 2.4%,
 // 3.5%; twilight 23.7%, 35.2%, 36.6%.
 constexpr Thresholds kDefaultQuality[3] = {{0.0044, 0.021, 0.030, 1e-4}, {0.0087, 0.031, 0.044, 1e-4}, {0.30, 0.44, 0.46, 1e-4}};

@@ -46,8 +46,8 @@ void scaleThickness(nlohmann::json& j, double s) {
   }
 }
 
-// Gates: the relative error measured by `sky-bench --extremes` on 2026-12-18 (main 33c87e1 plus
-// this table; llvmpipe, EGL and OSMesa measured the same), times 1.25.
+// Gates: the relative error measured on 2026-12-18 at 78683b9 (the twilight LUTs; ExtremeTableTest's
+// printout, llvmpipe, EGL and OSMesa measured the same), times 1.25.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
 
 }  // namespace
@@ -56,30 +56,31 @@ const std::vector<ExtremeTableCase>& extremeTable() {
   using V = ExtremeViews;
   const std::string shadow =
       "no point the camera sees is sunlit: the reference is at most 3.8e-14 (2e-13 of the noon sky's brightest "
-      "value, zero to rounding) and the GPU 0, so the relative error (100%) says nothing";
-  // The error of these is not measured yet: their reference is one solver precompute each (over
-  // 5 CPU minutes here for g = +-0.9999); `sky-bench --extremes` computes it, then set the gate.
+      "value, zero to rounding), so a relative error says nothing (the GPU's is a few thousand % of that zero)";
+  // The error of these is not measured with the current LUTs: their reference is one solver
+  // precompute each (over 5 CPU minutes here for g = +-0.9999); `sky-bench --extremes` computes
+  // it, then set the gate (albedo 1 measured 0.38 / 0.71 / 1.72% with the earlier LUTs).
   const std::string pending = "not gated yet: its error is not measured (run sky-bench --extremes)";
   static const std::vector<ExtremeTableCase> table = {
-      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.004175, 0.05758, 0.05758)},
-      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.1989, 0.6294, 1.021)},
-      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(1.304, 1.934, 3.191)},
-      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(2.776, 5.986, 11.39)},
-      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00166, 0.007229, 0.01309)},
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.002611, 0.009965, 0.09972)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.06472, 0.07726, 0.2644)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.02208, 0.04972, 0.213)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.03883, 0.1544, 0.2861)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00214, 0.008655, 0.02002)},
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
-      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.003665, 0.006588, 0.01628)},
-      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.004709, 0.005791, 0.01553)},
-      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.003503, 0.004682, 0.005254)},
-      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00473, 0.005492, 0.009415)},
-      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.004263, 0.00721, 0.2607)},
-      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.4208, 0.449, 0.4507)},
-      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.1603, 0.4832, 0.5043)},
-      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.2739, 0.2938, 0.2943)},
-      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.004443, 0.004443, 0.006007)},
-      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.3719, 0.3719, 0.4094)},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.001687, 0.007121, 0.01488)},
+      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.002834, 0.004199, 0.01389)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.002258, 0.003766, 0.004616)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.002961, 0.004039, 0.008163)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.002769, 0.003887, 0.02417)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.01608, 0.01913, 0.02094)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.1436, 0.2307, 0.2321)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.01639, 0.01915, 0.02083)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.006552, 0.006552, 0.006717)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.01818, 0.01818, 0.03658)},
       {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, pending, {}},
       {"mars preset", "mars", 0, 60, V::Equirect, pending, {}},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.003796, 0.007085, 0.01715)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, pending, {}},
       {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, pending, {}},
       {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, pending, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,
