@@ -1,6 +1,7 @@
 // irradiance_lut: the GPU's sky irradiance on a horizontal plane E(h, mu_s), W m^-2 nm^-1, direct
-// sun excluded (irradiance_lut.comp: the sky radiance marched over the upper hemisphere, 12^2
-// cosine-weighted directions x 32 steps, its multiple scattering from the directional LUT; the
+// sun excluded (irradiance_lut.comp: the sky radiance marched over the upper hemisphere, n^2
+// directions dense at the horizon (mu = u^2) x 32 steps, its multiple scattering from the
+// directional LUT, stored as ln E; the
 // earlier clamped-cosine convolution of the LUT's SH was 33-136% too high at 20-40 km, where the
 // light from below dominates and 10 SH cannot separate the hemispheres) against the CPU bake
 // (luts/reference/irradiance_lut.h: the converged orders solver's irradiance(), 16 x 24
