@@ -214,6 +214,7 @@ struct Renderer::Impl {
 
   void bindTextures() const {
     glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
+    glBindTextureUnit(contract::UNIT_SUN_TRANSMITTANCE, luts.sun_transmittance.id());
     glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING, luts.multiple_scattering.total.id());
     glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
     glBindTextureUnit(contract::UNIT_SKY_VIEW, luts.sky_view.id());
@@ -509,6 +510,7 @@ std::vector<std::string> allocatedTextures(const Renderer& r) {
   const Renderer::Impl& m = RendererTesting::impl(r);
   std::vector<std::string> names = m.targets.names();
   const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
+                                                            {"sun_transmittance_lut", &m.luts.sun_transmittance},
                                                             {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
                                                             {"irradiance_lut", &m.luts.irradiance},
                                                             {"sky_view_lut", &m.luts.sky_view}};
@@ -532,6 +534,7 @@ std::vector<std::string> allocatedTextures(const Renderer& r) {
 unsigned lutTexture(const Renderer& r, const std::string& name) {
   const Renderer::Impl& m = RendererTesting::impl(r);
   const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
+                                                            {"sun_transmittance_lut", &m.luts.sun_transmittance},
                                                             {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
                                                             {"irradiance_lut", &m.luts.irradiance},
                                                             {"sky_view_lut", &m.luts.sky_view}};

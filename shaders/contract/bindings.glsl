@@ -38,7 +38,8 @@ const int UNIT_CLOUD_FRESH_LAYER = 19;
 const int UNIT_CLOUD_FRESH_DISTANCE = 20;
 const int UNIT_CLOUD_HISTORY_LAYER = 21;
 const int UNIT_CLOUD_HISTORY_AUX = 22;
-const int UNIT_COUNT = 23;
+const int UNIT_SUN_TRANSMITTANCE = 23;
+const int UNIT_COUNT = 24;
 
 // Image units written (and, for the orders, read) by the compute passes.
 const int IMAGE_OUT_0 = 0;

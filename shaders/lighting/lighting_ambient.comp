@@ -51,8 +51,8 @@ vec3 groundRadiance(vec3 ground_point, vec3 s) {
   const vec3 n = normalize(ground_point);
   const float mu_g = dot(n, s);
   const vec2 uv = irradianceUvFromHMuS(R, atmosphere.top_radius, 0.0, mu_g, vec2(textureSize(irradiance_lut, 0)));
-  const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunTransmittance(R, mu_g) * max(mu_g, 0.0) +
-                 textureLod(irradiance_lut, uv, 0.0).rgb;
+  const vec3 E = atmosphere.solar_irradiance.rgb * lookupSunIrradiance(R, mu_g) +
+                 exp(textureLod(irradiance_lut, uv, 0.0).rgb);  // the LUT holds ln E (irradiance_lut.comp)
   return atmosphere.ground_albedo.rgb / PI * E;
 }
 

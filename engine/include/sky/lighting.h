@@ -40,7 +40,7 @@ struct SkyAmbient {
 // GL names of what host shaders sample, and the numbers hostShaderLibrary's functions need.
 // Valid until the next frame changes them (a LUT quality change reallocates).
 struct HostLightingResources {
-  unsigned transmittance_lut = 0;            // sampler2D
+  unsigned transmittance_lut = 0;            // sampler2D: rgb optical depth tau to the top (T = exp(-tau))
   unsigned aerial_perspective_inscatter = 0;  // sampler3D: rgb in-scattered radiance to the slice
   unsigned aerial_perspective_transmittance = 0;  // sampler3D: rgb transmittance to the slice
   double aerial_perspective_distance_m = 0;  // the last slice's distance from the camera

@@ -11,7 +11,12 @@ void runTransmittanceLut(PassContext& ctx) {
   contract::TransmittanceLutParams params{};
   params.segments = q.transmittance_segments;
   ctx.blocks.set(params);
-  lut.dispatch(ctx.program());
+  lut.dispatch(ctx.program(0));
+  // The disc-averaged transmittance to the sun, from the LUT just written, at the same size.
+  LutTexture& sun = ctx.luts.sun_transmittance;
+  sun.ensure(q.transmittance_width, q.transmittance_height);
+  glBindTextureUnit(contract::UNIT_TRANSMITTANCE, lut.id());
+  sun.dispatch(ctx.program(1));
 }
 
 }  // namespace sky

@@ -22,7 +22,7 @@ namespace sky {
 
 // The atmosphere's LUTs.
 struct AtmosphereLuts {
-  LutTexture transmittance, irradiance, sky_view;
+  LutTexture transmittance, sun_transmittance, irradiance, sky_view;
   MultipleScatteringLuts multiple_scattering;
   AerialPerspectiveLut aerial_perspective;
   long long builds = 0;  // times transmittance, multiple-scattering and irradiance LUTs were built

@@ -43,6 +43,7 @@ SunLight LightingQuery::sun(const glm::dvec3& world, const Scene& content, const
   const GLuint program =
       shaders.program({"", "", kLightingSunShader, {{"CLOUD_SHADOW_MAP", shadow_map ? "1" : "0"}}});
   glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
+  glBindTextureUnit(contract::UNIT_SUN_TRANSMITTANCE, luts.sun_transmittance.id());
   glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
   glBindTextureUnit(contract::UNIT_CLOUD_BASE, clouds.volumes.base.id());
   glBindTextureUnit(contract::UNIT_CLOUD_DETAIL, clouds.volumes.detail.id());
@@ -76,6 +77,7 @@ SkyAmbient LightingQuery::ambient(const glm::dvec3& world, const Scene& content,
   const GLuint program =
       shaders.program({"", "", kLightingAmbientShader, {{"SKY_MS_DIRECTIONAL", directional ? "1" : "0"}}});
   glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
+  glBindTextureUnit(contract::UNIT_SUN_TRANSMITTANCE, luts.sun_transmittance.id());
   glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING, luts.multiple_scattering.total.id());
   glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
   glBindImageTexture(contract::IMAGE_OUT_0, result_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
