@@ -12,6 +12,7 @@
 #include "common_flags.h"
 #include "reference/path_tracer.h"
 #include "reference/scattering_orders.h"
+#include "sky/model/csv_rows.h"
 #include "sky/model/json_text.h"
 
 namespace sky::ref::tools {
@@ -26,21 +27,12 @@ struct Query {
 const sky::cli::Bounds kQueryBounds[4] = {{0, 1e9}, {0, 180}, {0, 180}, {-360, 360}};
 
 std::vector<Query> readQueries(const std::string& path) {
-  std::istringstream in(model::readInputFile("--queries", path));
-  std::string line;
   std::vector<Query> out;
   std::vector<std::string> header;
-  int line_no = 0;
   int col[4] = {-1, -1, -1, -1};
   const char* names[4] = {"altitude", "sun_zenith", "view_zenith", "view_azimuth"};
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
+  for (const model::CsvRow& row : model::csvRows(model::readInputFile("--queries", path))) {
+    const std::vector<std::string>& cells = row.cells;
     if (header.empty()) {
       header = cells;
       for (int k = 0; k < 4; ++k)
@@ -51,7 +43,7 @@ std::vector<Query> readQueries(const std::string& path) {
           throw UsageError("--queries: header must name columns altitude,sun_zenith,view_zenith,view_azimuth");
       continue;
     }
-    const std::string where = "--queries " + path + " line " + std::to_string(line_no) + ": ";
+    const std::string where = "--queries " + path + " line " + std::to_string(row.line_no) + ": ";
     if (cells.size() != header.size()) throw UsageError(where + "wrong number of columns");
     double v[4];
     for (int k = 0; k < 4; ++k) {

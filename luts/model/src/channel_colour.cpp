@@ -1,5 +1,7 @@
 #include "sky/model/channel_colour.h"
 
+#include "sky/model/csv_rows.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -93,20 +95,11 @@ ChannelMatrix piecewiseLinearChannelToXyz() {
 std::vector<ColourSample> parseColourReference(const std::string& text, const std::string& what) {
   static const char* kColumns[] = {"set", "kind", "altitude", "sun_zenith", "view_zenith", "view_azimuth",
                                    "X",   "Y",    "Z",        "L680",       "L550",        "L440"};
-  std::istringstream in(text);
-  std::string line;
   std::vector<ColourSample> out;
   bool header = false;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    const std::string where = what + " line " + std::to_string(line_no);
+  for (const CsvRow& row : csvRows(text)) {
+    const std::vector<std::string>& cells = row.cells;
+    const std::string where = what + " line " + std::to_string(row.line_no);
     if (cells.size() != 12) throw std::runtime_error(where + ": expected 12 columns");
     if (!header) {
       for (size_t k = 0; k < 12; ++k)
@@ -178,20 +171,11 @@ std::string formatChannelMatrix(const ChannelMatrix& m, const std::string& heade
 }
 
 ChannelMatrix parseChannelMatrix(const std::string& text, const std::string& what) {
-  std::istringstream in(text);
-  std::string line;
   std::vector<std::vector<std::string>> rows;
-  int line_no = 0;
   ChannelMatrix m;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    const std::string where = what + " line " + std::to_string(line_no);
+  for (const CsvRow& row : csvRows(text)) {
+    const std::vector<std::string>& cells = row.cells;
+    const std::string where = what + " line " + std::to_string(row.line_no);
     if (cells.size() != 4) throw std::runtime_error(where + ": expected 4 columns");
     const size_t r = rows.size();
     static const char* kFirst[4] = {"row", "X", "Y", "Z"};
