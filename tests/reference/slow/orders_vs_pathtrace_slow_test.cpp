@@ -13,6 +13,7 @@
 #include "sky/model/atmosphere_file.h"
 #include "reference/path_tracer.h"
 #include "reference/scattering_orders.h"
+#include "earth_orders_suite.h"
 
 namespace sky::ref {
 namespace {
@@ -24,23 +25,7 @@ struct Case {
   long samples;
 };
 
-class OrdersVsPathTraceSlow : public ::testing::TestWithParam<Case> {
- protected:
-  static void SetUpTestSuite() {
-    atm_ = std::make_unique<Atmosphere>(loadPreset("earth", {680, 550, 440}));
-    OrdersOptions o;
-    o.progress = true;
-    solver_ = std::make_unique<ScatteringOrdersSolver>(*atm_, o);
-  }
-  static void TearDownTestSuite() {
-    solver_.reset();
-    atm_.reset();
-  }
-  static std::unique_ptr<Atmosphere> atm_;
-  static std::unique_ptr<ScatteringOrdersSolver> solver_;
-};
-std::unique_ptr<Atmosphere> OrdersVsPathTraceSlow::atm_;
-std::unique_ptr<ScatteringOrdersSolver> OrdersVsPathTraceSlow::solver_;
+using OrdersVsPathTraceSlow = EarthOrdersSuite<Case>;
 
 TEST_P(OrdersVsPathTraceSlow, AgreesWithin3SigmaAndHalfAPercent) {
   const Case c = GetParam();

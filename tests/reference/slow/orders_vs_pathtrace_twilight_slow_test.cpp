@@ -20,6 +20,7 @@
 #include "sky/model/atmosphere_file.h"
 #include "reference/path_tracer.h"
 #include "reference/scattering_orders.h"
+#include "earth_orders_suite.h"
 
 namespace sky::ref {
 namespace {
@@ -33,23 +34,7 @@ struct TwilightCase {
   long samples;  // per seed
 };
 
-class OrdersVsPathTraceTwilightSlow : public ::testing::TestWithParam<TwilightCase> {
- protected:
-  static void SetUpTestSuite() {
-    atm_ = std::make_unique<Atmosphere>(loadPreset("earth", {680, 550, 440}));
-    OrdersOptions o;
-    o.progress = true;
-    solver_ = std::make_unique<ScatteringOrdersSolver>(*atm_, o);
-  }
-  static void TearDownTestSuite() {
-    solver_.reset();
-    atm_.reset();
-  }
-  static std::unique_ptr<Atmosphere> atm_;
-  static std::unique_ptr<ScatteringOrdersSolver> solver_;
-};
-std::unique_ptr<Atmosphere> OrdersVsPathTraceTwilightSlow::atm_;
-std::unique_ptr<ScatteringOrdersSolver> OrdersVsPathTraceTwilightSlow::solver_;
+using OrdersVsPathTraceTwilightSlow = EarthOrdersSuite<TwilightCase>;
 
 TEST_P(OrdersVsPathTraceTwilightSlow, AgreesWithin3SigmaOfSeedCheckedErrors) {
   const TwilightCase c = GetParam();
