@@ -328,7 +328,7 @@ int run(const Args& args) {
   glDisable(GL_CULL_FACE);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ldr_fb);
   glUseProgram(tone);
-  const glm::mat3 to_srgb(sky::radianceToLinearSrgb());
+  const glm::mat3 to_srgb(engine.radianceToLinearSrgb());  // this frame's (it follows the sun)
   glUniformMatrix3fv(glGetUniformLocation(tone, "to_srgb"), 1, GL_FALSE, glm::value_ptr(to_srgb));
   glUniform1f(glGetUniformLocation(tone, "exposure"), static_cast<float>(1.0 / (1.2 * std::exp2(14.0))));
   glBindTextureUnit(0, color);

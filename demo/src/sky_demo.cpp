@@ -117,7 +117,7 @@ void writeWindowPng(const std::string& path, int w, int h) {
 }
 
 void screenshot(const sky::Renderer& r, const std::string& prefix, int w, int h) {
-  sky::writeImageFile(prefix + ".exr", sky::withDisplayColour(r.readRadiance()));
+  sky::writeImageFile(prefix + ".exr", sky::withDisplayColour(r.readRadiance(), r.radianceToLinearSrgb()));
   sky::writeImageFile(prefix + ".png", r.readTonemapped());
   writeWindowPng(prefix + "-window.png", w, h);
   std::printf("sky-demo: wrote %s.exr, %s.png and %s-window.png\n", prefix.c_str(), prefix.c_str(), prefix.c_str());

@@ -90,7 +90,7 @@ int run(int argc, char** argv) {
   for (const std::string& o : outs) {
     const bool png = sky::cli::Flags::extensionIs(o, ".png");
     try {
-      sky::writeImageFile(o, png ? renderer.readTonemapped() : sky::withDisplayColour(renderer.readRadiance()));
+      sky::writeImageFile(o, png ? renderer.readTonemapped() : sky::withDisplayColour(renderer.readRadiance(), renderer.radianceToLinearSrgb()));
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--out ") + e.what());
     }

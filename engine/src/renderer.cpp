@@ -462,6 +462,11 @@ Image Renderer::readTonemapped() const {
   return readTextureRegion(t->texture.id(), 0, 0, t->width, t->height, 3);
 }
 
+glm::dmat3 Renderer::radianceToLinearSrgb() const {
+  if (!impl_->has_frame) throw std::logic_error("radianceToLinearSrgb: no frame rendered");
+  return sky::radianceToLinearSrgb(impl_->view.sun_zenith_rad);
+}
+
 void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const {
   const RenderTarget* t = impl_->targets.find(TargetId::Tonemapped);
   if (!t) throw std::logic_error("blitTonemapped: no tonemap pass planned");

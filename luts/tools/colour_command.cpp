@@ -81,16 +81,18 @@ std::vector<ColourQuery> colourQueries(bool quick) {
   return out;
 }
 
-// The matrix file: the fit and where it came from.
+// The matrix file: the per-sun fit and where it came from.
 std::string matrixFile(const std::vector<model::ColourSample>& rows, const std::string& source) {
   const std::vector<model::ColourSample> fit = model::fitSamples(rows);
-  const model::ChannelMatrix m = model::fitChannelToXyz(fit);
+  const model::SunChannelMatrices m = model::fitChannelToXyzPerSun(fit);
   std::ostringstream h;
   h << "The engine's conversion of channel radiance (W m^-2 sr^-1 nm^-1 at 680, 550, 440 nm) to CIE 1931\n"
-    << "XYZ in cd m^-2: XYZ = M (L680, L550, L440). Least squares, sum |M L - XYZ|^2 / Y^2, over the " << fit.size()
-    << "\nsky views of the fit set of the colour reference (" << source << "; sky/model/channel_colour.h).\n"
+    << "XYZ in cd m^-2: XYZ = M(sun zenith) (L680, L550, L440), one matrix per sun zenith angle (deg),\n"
+    << "linear in the sun zenith between them and held beyond the ends (sky/model/channel_colour.h).\n"
+    << "Each is the least squares fit, sum |M L - XYZ|^2 / Y^2, to that sun angle's sky views of the fit set\n"
+    << "of the colour reference (" << fit.size() << " views in all; " << source << ").\n"
     << "Written by: sky-ref colour --table tests/data/sky_colour_reference.csv --matrix luts/data/sky_colour_matrix.csv";
-  return model::formatChannelMatrix(m, h.str());
+  return model::formatSunChannelMatrices(m, h.str());
 }
 
 }  // namespace
@@ -112,7 +114,7 @@ std::unique_ptr<ArgParser> makeColourFlags() {
   p->addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
               true);
   p->addOutput("--spectra", "FILE", {}, "also write every row's 48 radiance samples (CSV, one row per query)", true);
-  p->addOutput("--matrix", "FILE", {}, "write the channel-to-XYZ matrix fitted to the table's fit set "
+  p->addOutput("--matrix", "FILE", {}, "write the channel-to-XYZ matrices fitted to the table's fit set, one per sun zenith "
               "(luts/data/sky_colour_matrix.csv, sky/model/channel_colour.h)", true);
   p->addText("--table", "FILE", "fit --matrix to this reference table (a previous --out) instead of solving");
   return p;

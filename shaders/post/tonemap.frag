@@ -1,9 +1,10 @@
 #version 450 core
 #extension GL_GOOGLE_include_directive : enable
 // tonemap: physical radiance -> display. The channels hold spectral radiance at (680, 550, 440)
-// nm; spectral_to_srgb (a 3x3 fitted on the CPU to full-spectrum CIE 1931 colour of reference sky
-// spectra, engine/src/post/spectral_to_srgb.h) turns them into linear sRGB scaled so that Y is
-// luminance in cd m^-2. Exposure, then the ACES fit (Narkowicz 2015),
+// nm; spectral_to_srgb (3x3 matrices fitted on the CPU, one per sun angle, to full-spectrum CIE
+// 1931 colour of reference sky spectra, set each frame for its sun zenith at the camera:
+// engine/src/post/spectral_to_srgb.h) turns them into linear sRGB scaled so that Y is luminance
+// in cd m^-2. Exposure, then the ACES fit (Narkowicz 2015),
 // then the sRGB transfer function. Only here does the image leave physical units.
 #include "../common/constants.glsl"
 #include "../contract/bindings.glsl"

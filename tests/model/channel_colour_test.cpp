@@ -69,132 +69,130 @@ TEST(ChannelColour, ReferenceCoversTheEvalViewsAndTheFitSetIsDisjoint) {
   }
 }
 
-TEST(ChannelColour, CompiledInMatrixIsTheFitOfTheReference) {
+TEST(ChannelColour, CompiledInMatricesAreThePerSunFitOfTheReference) {
   // luts/data/sky_colour_matrix.csv is written by `sky-ref colour --matrix`; refitting here from
   // the checked-in table must give the same numbers (17 digits; the fit is deterministic).
-  const ChannelMatrix fit = fitChannelToXyz(fitSamples(reference()));
-  const ChannelMatrix& m = fittedChannelToXyz();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m.m[r][c], fit.m[r][c], 1e-12 * std::abs(fit.m[r][c])) << r << c;
+  const SunChannelMatrices fit = fitChannelToXyzPerSun(fitSamples(reference()));
+  const SunChannelMatrices& m = engineChannelToXyz();
+  ASSERT_EQ(m.sun_zenith_deg, fit.sun_zenith_deg);
+  ASSERT_EQ(m.sun_zenith_deg, (std::vector<double>{15, 45, 70, 85, 93, 98}));  // the fit set's angles
+  for (size_t k = 0; k < fit.matrix.size(); ++k)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(m.matrix[k].m[r][c], fit.matrix[k].m[r][c], 1e-12 * std::abs(fit.matrix[k].m[r][c])) << k << r << c;
   // A matrix file that is not one is an error naming the file.
-  EXPECT_THROW(parseChannelMatrix("row,L680,L550,L440\nX,1,2,3\n", "m.csv"), std::runtime_error);
-  EXPECT_THROW(parseChannelMatrix("row,L680,L550,L440\nX,1,2,3\nY,1,2,x\nZ,1,2,3\n", "m.csv"), std::runtime_error);
-  const ChannelMatrix back = parseChannelMatrix(formatChannelMatrix(fit, "round trip"), "m.csv");
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(back.m[r][c], fit.m[r][c]);
+  const std::string head = "sun_zenith,row,L680,L550,L440\n";
+  for (const std::string& bad : std::vector<std::string>{head + "15,X,1,2,3\n", head + "15,X,1,2,3\n15,Y,1,2,x\n15,Z,1,2,3\n",
+                                head + "15,X,1,2,3\n16,Y,1,2,3\n15,Z,1,2,3\n",
+                                head + "15,X,1,2,3\n15,Y,1,2,3\n15,Z,1,2,3\n15,X,1,2,3\n15,Y,1,2,3\n15,Z,1,2,3\n",
+                                "row,L680,L550,L440\nX,1,2,3\nY,1,2,3\nZ,1,2,3\n", std::string("# only a comment\n")}) {
+    EXPECT_THROW(
+        {
+          try {
+            parseSunChannelMatrices(bad, "m.csv");
+          } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find("m.csv"), std::string::npos) << e.what();
+            throw;
+          }
+        },
+        std::runtime_error)
+        << bad;
+  }
+  const SunChannelMatrices back = parseSunChannelMatrices(formatSunChannelMatrices(fit, "round trip"), "m.csv");
+  ASSERT_EQ(back.sun_zenith_deg, fit.sun_zenith_deg);
+  for (size_t k = 0; k < fit.matrix.size(); ++k)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(back.matrix[k].m[r][c], fit.matrix[k].m[r][c]);
 }
 
-// Gates: the measured figures of the fitted matrix on the eval set (docs/atmosphere.md,
-// "Colour", 2026-12-18) with a 25% margin; the piecewise-linear reconstruction it replaced is
-// printed beside it (and must stay the worse one, or the fit has lost its reason).
+TEST(ChannelColour, MatrixIsLinearInTheSunZenithAndHeldBeyondTheFittedAngles) {
+  const SunChannelMatrices& m = engineChannelToXyz();
+  auto at = [&](double sun, int r, int c) { return channelMatrixAt(m, sun).m[r][c]; };
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      for (size_t k = 0; k < m.sun_zenith_deg.size(); ++k) EXPECT_EQ(at(m.sun_zenith_deg[k], r, c), m.matrix[k].m[r][c]);
+      // A quarter of the way from 85 to 93 deg.
+      EXPECT_NEAR(at(87.0, r, c), 0.75 * m.matrix[3].m[r][c] + 0.25 * m.matrix[4].m[r][c], 1e-12 * std::abs(m.matrix[3].m[r][c]));
+      EXPECT_EQ(at(0.0, r, c), m.matrix.front().m[r][c]);
+      EXPECT_EQ(at(180.0, r, c), m.matrix.back().m[r][c]);
+    }
+  }
+}
+
+// Gates: the measured figures on the eval set (docs/atmosphere.md, "Colour", 2026-12-18) with a
+// 25% margin, for the engine's per-sun conversion and for the two it is measured against: the
+// piecewise-linear reconstruction (the engine's first) and one fixed fitted matrix (its second).
+// Each must stay the worse, or the per-sun fit has lost its reason.
 struct Gate {
   double lum_median, lum_p95, lum_max, de_median, de_p95, de_max;
 };
 constexpr double kMargin = 1.25;
-constexpr Gate kMeasured = {0.00827, 0.0170, 0.0673, 1.184, 4.328, 10.23};
+constexpr Gate kEngineMeasured = {0.00050, 0.0050, 0.0340, 0.25, 1.96, 4.70};  // 2026-12-18
+constexpr Gate kFixedMeasured = {0.00827, 0.0170, 0.0673, 1.184, 4.328, 10.23};
 
-// The alternative measured beside it (not in the engine): one fit per fit-set sun zenith, the
-// matrix interpolated linearly in sun zenith (held beyond the ends), as a renderer would set it
-// once per frame. Each eval view is converted with its scene's interpolated matrix.
-TEST(ChannelColour, SunZenithDependentMatrixOnTheEvalSet) {
-  std::vector<double> suns;
-  std::vector<ChannelMatrix> fits;
-  for (const ColourSample& s : fitSamples(reference()))
-    if (std::find(suns.begin(), suns.end(), s.sun_zenith_deg) == suns.end()) suns.push_back(s.sun_zenith_deg);
-  std::sort(suns.begin(), suns.end());
-  for (double sun : suns) fits.push_back(fitChannelToXyz(select("fit", "sky", sun)));
-  auto matrixAt = [&](double sun) {
-    if (sun <= suns.front()) return fits.front();
-    if (sun >= suns.back()) return fits.back();
-    size_t k = 0;
-    while (suns[k + 1] < sun) ++k;
-    const double t = (sun - suns[k]) / (suns[k + 1] - suns[k]);
-    ChannelMatrix m;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m.m[r][c] = (1 - t) * fits[k].m[r][c] + t * fits[k + 1].m[r][c];
-    return m;
-  };
-  // Scene by scene (its matrix, its white), the per-view errors pooled over the eval set.
-  std::vector<double> lum, de;
-  for (double sun : kEvalSuns) {
-    const ChannelMatrix m = matrixAt(sun);
-    for (double alt : kCameras) {
-      const std::vector<ColourSample> v = select("eval", "sky", sun, alt);
-      double white = 0;
-      for (const ColourSample& s : v) white = std::max(white, s.xyz.y);
-      for (const ColourSample& s : v) {
-        const ViewError e = viewError(m, s, white);
-        lum.push_back(std::abs(e.luminance));
-        de.push_back(e.ciede2000);
-      }
-    }
-  }
-  const Quantiles l = quantiles(lum), d = quantiles(de);
-  std::printf("sun-zenith-dependent matrix (fits at %zu sun angles), eval set: luminance |err| median %.2f%%  p95 %.2f%%  "
-              "max %.2f%%  CIEDE2000 median %.2f  p95 %.2f  max %.2f\n",
-              suns.size(), 100 * l.median, 100 * l.p95, 100 * l.max, d.median, d.p95, d.max);
-  // Measured 2026-12-18 (docs/atmosphere.md, "Colour"), 25% margin: it is the better conversion
-  // the engine could adopt, so its figures are kept from drifting too.
-  EXPECT_LE(l.median, 1.25 * 0.00050);
-  EXPECT_LE(d.p95, 1.25 * 1.96);
-  EXPECT_LE(d.max, 1.25 * 4.70);
+void expectWithin(const ConversionError& e, const Gate& g) {
+  EXPECT_LE(e.luminance.median, kMargin * g.lum_median);
+  EXPECT_LE(e.luminance.p95, kMargin * g.lum_p95);
+  EXPECT_LE(e.luminance.max, kMargin * g.lum_max);
+  EXPECT_LE(e.ciede2000.median, kMargin * g.de_median);
+  EXPECT_LE(e.ciede2000.p95, kMargin * g.de_p95);
+  EXPECT_LE(e.ciede2000.max, kMargin * g.de_max);
 }
 
-TEST(ChannelColour, FittedMatrixMeetsTheMeasuredColourErrorOnTheEvalSet) {
+TEST(ChannelColour, EngineConversionMeetsTheMeasuredColourErrorOnTheEvalSet) {
   const ChannelMatrix pl = piecewiseLinearChannelToXyz();
-  const ChannelMatrix& fit = fittedChannelToXyz();
+  const ChannelMatrix fixed = fitChannelToXyz(fitSamples(reference()));
+  const SunChannelMatrices& engine = engineChannelToXyz();
+  auto printAll = [&](const std::string& what, const std::vector<ColourSample>& v) {
+    print((what + " piecewise linear").c_str(), conversionError(pl, v));
+    print((what + " fixed fit").c_str(), conversionError(fixed, v));
+    print((what + " per-sun fit").c_str(), conversionError(engine, v));
+  };
   std::printf("eval set, sky and ground views, per sun zenith (all three cameras):\n");
   for (double sun : kEvalSuns) {
-    std::vector<ColourSample> v = select("eval", "sky", sun);
-    char name[64];
-    std::snprintf(name, sizeof name, "sun %2.0f piecewise linear", sun);
-    print(name, conversionError(pl, v));
-    std::snprintf(name, sizeof name, "sun %2.0f fitted", sun);
-    print(name, conversionError(fit, v));
+    char name[32];
+    std::snprintf(name, sizeof name, "sun %2.0f", sun);
+    printAll(name, select("eval", "sky", sun));
   }
   std::printf("per camera (all sun angles):\n");
   for (double alt : kCameras) {
     std::vector<ColourSample> v;
     for (double sun : kEvalSuns)
       for (const ColourSample& s : select("eval", "sky", sun, alt)) v.push_back(s);
-    char name[64];
-    std::snprintf(name, sizeof name, "camera %5.0f m piecewise linear", alt);
-    print(name, conversionError(pl, v));
-    std::snprintf(name, sizeof name, "camera %5.0f m fitted", alt);
-    print(name, conversionError(fit, v));
+    char name[32];
+    std::snprintf(name, sizeof name, "camera %5.0f m", alt);
+    printAll(name, v);
   }
   std::printf("single views from the ground (white: that scene's brightest eval sky view):\n");
   for (double sun : kEvalSuns) {
     double white = 0;
     for (const ColourSample& s : select("eval", "sky", sun, 0)) white = std::max(white, s.xyz.y);
+    const ChannelMatrix per_sun = channelMatrixAt(engine, sun);
     for (const ColourSample& spot : select("spot", "sky", sun, 0)) {
-      for (const ChannelMatrix* m : {&pl, &fit}) {
+      for (const auto& [name, m] : {std::pair{"piecewise linear", &pl}, std::pair{"fixed fit", &fixed},
+                                    std::pair{"per-sun fit", &per_sun}}) {
         const ViewError e = viewError(*m, spot, white);
         std::printf("  sun %2.0f %-8s %-16s luminance %+6.2f%%  CIEDE2000 %5.2f\n", sun,
-                    spot.view_zenith_deg == 0 ? "zenith" : "horizon", m == &pl ? "piecewise linear" : "fitted",
-                    100 * e.luminance, e.ciede2000);
+                    spot.view_zenith_deg == 0 ? "zenith" : "horizon", name, 100 * e.luminance, e.ciede2000);
       }
     }
   }
-  std::vector<ColourSample> all = select("eval", "sky");
-  const ConversionError before = conversionError(pl, all), after = conversionError(fit, all);
+  const std::vector<ColourSample> all = select("eval", "sky");
+  const ConversionError before = conversionError(pl, all), second = conversionError(fixed, all),
+                        now = conversionError(engine, all);
   std::printf("all eval views:\n");
-  print("piecewise linear (before)", before);
-  print("fitted matrix (engine)", after);
-  const std::vector<ColourSample> white = select("eval", "white");
-  print("white surface, piecewise linear", conversionError(pl, white));
-  print("white surface, fitted", conversionError(fit, white));
-  std::vector<ColourSample> fit_set = fitSamples(reference());
-  print("fit set itself, fitted", conversionError(fit, fit_set));
+  print("piecewise linear", before);
+  print("fixed fitted matrix", second);
+  print("per-sun fitted matrices (engine)", now);
+  printAll("white surface,", select("eval", "white"));
+  print("fit set itself, per-sun fit", conversionError(engine, fitSamples(reference())));
 
-  EXPECT_LE(after.luminance.median, kMargin * kMeasured.lum_median);
-  EXPECT_LE(after.luminance.p95, kMargin * kMeasured.lum_p95);
-  EXPECT_LE(after.luminance.max, kMargin * kMeasured.lum_max);
-  EXPECT_LE(after.ciede2000.median, kMargin * kMeasured.de_median);
-  EXPECT_LE(after.ciede2000.p95, kMargin * kMeasured.de_p95);
-  EXPECT_LE(after.ciede2000.max, kMargin * kMeasured.de_max);
-  EXPECT_LT(after.ciede2000.p95, before.ciede2000.p95);
-  EXPECT_LT(after.luminance.p95, before.luminance.p95);
+  expectWithin(now, kEngineMeasured);
+  expectWithin(second, kFixedMeasured);
+  EXPECT_LT(now.ciede2000.p95, second.ciede2000.p95);
+  EXPECT_LT(now.ciede2000.max, second.ciede2000.max);
+  EXPECT_LT(second.ciede2000.p95, before.ciede2000.p95);
+  EXPECT_LT(second.luminance.p95, before.luminance.p95);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 namespace sky {
 
 struct Image {
@@ -26,9 +28,10 @@ Image readImageFile(const std::string& path);  // float pixels, any format OpenI
 
 // A radiance image (RGB = W m^-2 sr^-1 nm^-1 at 680, 550, 440 nm) with the colour the tone
 // mapping displays appended: channels R, G, B (the radiance, unchanged) and srgb.R, srgb.G,
-// srgb.B = radianceToLinearSrgb() (sky/lighting.h) applied per pixel: linear sRGB (IEC 61966-2-1
-// primaries, D65 white, no transfer curve) scaled so that Y is luminance in cd m^-2, before the
-// exposure and the tone curve (the PNG is sRGB-encode(ACES(exposure * srgb))).
-Image withDisplayColour(const Image& radiance);
+// srgb.B = radiance_to_srgb applied per pixel: linear sRGB (IEC 61966-2-1 primaries, D65 white,
+// no transfer curve) scaled so that Y is luminance in cd m^-2, before the exposure and the tone
+// curve (the PNG is sRGB-encode(ACES(exposure * srgb))). Pass the frame's conversion,
+// Renderer::radianceToLinearSrgb() (or radianceToLinearSrgb(sun zenith), sky/lighting.h).
+Image withDisplayColour(const Image& radiance, const glm::dmat3& radiance_to_srgb);
 
 }  // namespace sky

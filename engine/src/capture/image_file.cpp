@@ -8,7 +8,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "post/spectral_to_srgb.h"
 #include "sky/model/output_file.h"
 
 namespace sky {
@@ -76,11 +75,10 @@ Image readImageFile(const std::string& path) {
   return img;
 }
 
-Image withDisplayColour(const Image& radiance) {
+Image withDisplayColour(const Image& radiance, const glm::dmat3& m) {
   if (radiance.channels != 3 ||
       radiance.pixels.size() != static_cast<size_t>(radiance.width) * radiance.height * 3)
     throw std::runtime_error("withDisplayColour: needs a 3-channel radiance image");
-  const SpectralToSrgb m = channelSpectralToSrgb();
   Image out;
   out.width = radiance.width;
   out.height = radiance.height;
@@ -93,7 +91,7 @@ Image withDisplayColour(const Image& radiance) {
     float* o = &out.pixels[p * 6];
     for (int c = 0; c < 3; ++c) o[c] = in[c];
     for (int r = 0; r < 3; ++r)
-      o[3 + r] = static_cast<float>(m.m[r][0] * in[0] + m.m[r][1] * in[1] + m.m[r][2] * in[2]);
+      o[3 + r] = static_cast<float>(m[0][r] * in[0] + m[1][r] * in[1] + m[2][r] * in[2]);  // glm: m[col][row]
   }
   return out;
 }

@@ -1,14 +1,16 @@
 #include "post/spectral_to_srgb.h"
 
 #include <array>
+#include <numbers>
 
 #include "sky/model/channel_colour.h"
 
 namespace sky {
 
-SpectralToSrgb channelSpectralToSrgb() {
+SpectralToSrgb channelSpectralToSrgb(double sun_zenith_rad) {
   // Column c is the sRGB of the channel vector e_c (the conversion is linear in the samples).
-  const model::ChannelMatrix& xyz = model::fittedChannelToXyz();
+  const model::ChannelMatrix xyz =
+      model::channelMatrixAt(model::engineChannelToXyz(), sun_zenith_rad * 180.0 / std::numbers::pi);
   SpectralToSrgb out{};
   for (int c = 0; c < 3; ++c) {
     const std::array<double, 3> rgb =

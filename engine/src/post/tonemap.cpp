@@ -8,7 +8,8 @@
 namespace sky {
 
 void runTonemap(PassContext& ctx) {
-  static const SpectralToSrgb m = channelSpectralToSrgb();
+  // The sky's spectra change with the sun: the conversion follows it (a few flops per frame).
+  const SpectralToSrgb m = channelSpectralToSrgb(ctx.view.sun_zenith_rad);
   contract::PostBlock post{};
   for (int col = 0; col < 3; ++col) {
     for (int row = 0; row < 3; ++row) post.spectral_to_srgb.col[col][static_cast<size_t>(row)] = static_cast<float>(m.m[row][col]);

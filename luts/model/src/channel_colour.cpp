@@ -158,38 +158,84 @@ std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all) {
   return fit;
 }
 
-std::string formatChannelMatrix(const ChannelMatrix& m, const std::string& header) {
+SunChannelMatrices fitChannelToXyzPerSun(const std::vector<ColourSample>& fit) {
+  std::map<double, std::vector<ColourSample>> by_sun;  // ordered: ascending sun zenith
+  for (const ColourSample& s : fit) by_sun[s.sun_zenith_deg].push_back(s);
+  if (by_sun.empty()) throw std::runtime_error("fitChannelToXyzPerSun: no samples");
+  SunChannelMatrices out;
+  for (const auto& [sun, samples] : by_sun) {
+    out.sun_zenith_deg.push_back(sun);
+    out.matrix.push_back(fitChannelToXyz(samples));
+  }
+  return out;
+}
+
+ChannelMatrix channelMatrixAt(const SunChannelMatrices& m, double sun_zenith_deg) {
+  const std::vector<double>& z = m.sun_zenith_deg;
+  if (z.empty() || z.size() != m.matrix.size()) throw std::logic_error("channelMatrixAt: empty or mismatched table");
+  if (!(sun_zenith_deg > z.front())) return m.matrix.front();  // NaN too: the day's matrix
+  if (sun_zenith_deg >= z.back()) return m.matrix.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(z.begin(), z.end(), sun_zenith_deg) - z.begin()) - 1;
+  const double t = (sun_zenith_deg - z[k]) / (z[k + 1] - z[k]);
+  ChannelMatrix out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.m[r][c] = (1 - t) * m.matrix[k].m[r][c] + t * m.matrix[k + 1].m[r][c];
+  return out;
+}
+
+std::string formatSunChannelMatrices(const SunChannelMatrices& m, const std::string& header) {
   std::ostringstream o;
   std::istringstream h(header);
   std::string line;
   while (std::getline(h, line)) o << "# " << line << "\n";
   o.precision(17);
-  o << "row,L680,L550,L440\n";
+  o << "sun_zenith,row,L680,L550,L440\n";
   const char* names[3] = {"X", "Y", "Z"};
-  for (int r = 0; r < 3; ++r) o << names[r] << "," << m.m[r][0] << "," << m.m[r][1] << "," << m.m[r][2] << "\n";
+  for (size_t k = 0; k < m.matrix.size(); ++k) {
+    for (int r = 0; r < 3; ++r) {
+      const ChannelMatrix& a = m.matrix[k];
+      o << m.sun_zenith_deg[k] << "," << names[r] << "," << a.m[r][0] << "," << a.m[r][1] << "," << a.m[r][2] << "\n";
+    }
+  }
   return o.str();
 }
 
-ChannelMatrix parseChannelMatrix(const std::string& text, const std::string& what) {
-  std::vector<std::vector<std::string>> rows;
-  ChannelMatrix m;
-  for (const CsvRow& row : csvRows(text)) {
-    const std::vector<std::string>& cells = row.cells;
-    const std::string where = what + " line " + std::to_string(row.line_no);
-    if (cells.size() != 4) throw std::runtime_error(where + ": expected 4 columns");
-    const size_t r = rows.size();
-    static const char* kFirst[4] = {"row", "X", "Y", "Z"};
-    if (r >= 4 || cells[0] != kFirst[r]) throw std::runtime_error(where + ": expected the row '" + (r < 4 ? kFirst[r] : "(end)") + "'");
-    if (r > 0)
-      for (size_t c = 0; c < 3; ++c) m.m[r - 1][c] = parseCell(cells[c + 1], where);
-    rows.push_back(cells);
+SunChannelMatrices parseSunChannelMatrices(const std::string& text, const std::string& what) {
+  static const char* kRows[3] = {"X", "Y", "Z"};
+  SunChannelMatrices out;
+  bool header = false;
+  int row = 0;  // the next of X, Y, Z
+  for (const CsvRow& line : csvRows(text)) {
+    const std::vector<std::string>& cells = line.cells;
+    const std::string where = what + " line " + std::to_string(line.line_no);
+    if (cells.size() != 5) throw std::runtime_error(where + ": expected 5 columns");
+    if (!header) {
+      if (cells[0] != "sun_zenith" || cells[1] != "row" || cells[2] != "L680" || cells[3] != "L550" || cells[4] != "L440")
+        throw std::runtime_error(where + ": expected the header sun_zenith,row,L680,L550,L440");
+      header = true;
+      continue;
+    }
+    const double sun = parseCell(cells[0], where);
+    if (cells[1] != kRows[row]) throw std::runtime_error(where + ": expected the row '" + kRows[row] + "'");
+    if (row == 0) {
+      if (!out.sun_zenith_deg.empty() && !(sun > out.sun_zenith_deg.back()))
+        throw std::runtime_error(where + ": sun_zenith must increase from one matrix to the next");
+      out.sun_zenith_deg.push_back(sun);
+      out.matrix.emplace_back();
+    } else if (sun != out.sun_zenith_deg.back()) {
+      throw std::runtime_error(where + ": the rows X, Y, Z of one matrix must have one sun_zenith");
+    }
+    for (int c = 0; c < 3; ++c) out.matrix.back().m[row][c] = parseCell(cells[static_cast<size_t>(c) + 2], where);
+    row = (row + 1) % 3;
   }
-  if (rows.size() != 4) throw std::runtime_error(what + ": expected a header and the rows X, Y, Z");
-  return m;
+  if (!header || out.matrix.empty() || row != 0)
+    throw std::runtime_error(what + ": expected a header and, per sun zenith, the rows X, Y, Z");
+  return out;
 }
 
-const ChannelMatrix& fittedChannelToXyz() {
-  static const ChannelMatrix m = parseChannelMatrix(readDataTable("sky_colour_matrix.csv"), "sky_colour_matrix.csv");
+const SunChannelMatrices& engineChannelToXyz() {
+  static const SunChannelMatrices m =
+      parseSunChannelMatrices(readDataTable("sky_colour_matrix.csv"), "sky_colour_matrix.csv");
   return m;
 }
 
@@ -209,7 +255,11 @@ ViewError viewError(const ChannelMatrix& m, const ColourSample& s, double white_
   return {(c.y - s.xyz.y) / s.xyz.y, ciede2000(xyzToLab(s.xyz, white), xyzToLab(c, white))};
 }
 
-ConversionError conversionError(const ChannelMatrix& m, const std::vector<ColourSample>& samples) {
+namespace {
+
+// The error of converting each sample with matrixFor(sample) (one matrix, or its sun's).
+template <class MatrixFor>
+ConversionError pooledError(const MatrixFor& matrixFor, const std::vector<ColourSample>& samples) {
   // The exposure white of each scene: the brightest sky view's Y.
   std::map<std::pair<double, double>, double> white_y;
   for (const ColourSample& s : samples) {
@@ -223,7 +273,7 @@ ConversionError conversionError(const ChannelMatrix& m, const std::vector<Colour
     if (!(s.xyz.y > 0)) continue;
     // A lit white surface is exposed for itself (its own Y is the white).
     const double wy = s.kind == "white" ? s.xyz.y : white_y[{s.sun_zenith_deg, s.altitude_m}];
-    const ViewError v = viewError(m, s, wy);
+    const ViewError v = viewError(matrixFor(s), s, wy);
     lum.push_back(std::abs(v.luminance));
     sum += v.luminance;
     de.push_back(v.ciede2000);
@@ -234,6 +284,16 @@ ConversionError conversionError(const ChannelMatrix& m, const std::vector<Colour
   e.luminance_mean = lum.empty() ? 0 : sum / static_cast<double>(lum.size());
   e.ciede2000 = quantiles(de);
   return e;
+}
+
+}  // namespace
+
+ConversionError conversionError(const ChannelMatrix& m, const std::vector<ColourSample>& samples) {
+  return pooledError([&](const ColourSample&) -> const ChannelMatrix& { return m; }, samples);
+}
+
+ConversionError conversionError(const SunChannelMatrices& m, const std::vector<ColourSample>& samples) {
+  return pooledError([&](const ColourSample& s) { return channelMatrixAt(m, s.sun_zenith_deg); }, samples);
 }
 
 }  // namespace sky::model

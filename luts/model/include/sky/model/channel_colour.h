@@ -6,9 +6,10 @@
 // Two matrices:
 //   piecewise linear: the spectrum taken as the linear interpolation of the three samples,
 //     constant beyond them, integrated against CIE 1931 over 360-830 nm;
-//   fitted: least squares against the colour reference (luts/data/sky_colour_reference.csv,
+//   fitted: least squares against the colour reference (tests/data/sky_colour_reference.csv,
 //     written by `sky-ref colour`: the all-orders reference at 48 wavelengths converted through
-//     CIE 1931), so that M L matches the full spectrum's XYZ on sky spectra.
+//     CIE 1931), so that M L matches the full spectrum's XYZ on sky spectra; the engine's is
+//     fitted per sun zenith angle (SunChannelMatrices).
 // The reference table, its fit and its evaluation (median / p95 / max of the luminance error and
 // of CIEDE2000) live here so that the engine, the tests and the docs use one definition.
 #include <array>
@@ -47,14 +48,27 @@ std::vector<ColourSample> parseColourReference(const std::string& text, const st
 ChannelMatrix fitChannelToXyz(const std::vector<ColourSample>& samples);
 // The samples of `all` in set "fit" of kind "sky": what the engine's matrix is fitted to.
 std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all);
-// The matrix file: '#' comment lines (`header`, each line prefixed), then "row,L680,L550,L440"
-// and the rows X, Y, Z at 17 significant digits (round-trips a double exactly).
-std::string formatChannelMatrix(const ChannelMatrix& m, const std::string& header);
-ChannelMatrix parseChannelMatrix(const std::string& text, const std::string& what);
+// The engine's conversion depends on the sun: one least-squares fit per sun zenith angle of the
+// fit set (the sky's spectra at noon and in twilight need different matrices), linear in the
+// sun zenith between those angles and held beyond the first and the last (the fit set's range,
+// 15-98 deg: the sun above 15 deg changes the sky's chromaticity little, and below 98 deg the
+// sky is too dark for its colour to matter). The sun zenith is the one at the camera.
+struct SunChannelMatrices {
+  std::vector<double> sun_zenith_deg;  // strictly ascending
+  std::vector<ChannelMatrix> matrix;   // one per angle
+};
+// fitChannelToXyz of each sun zenith's samples (the fit set's "sky" views, fitSamples).
+SunChannelMatrices fitChannelToXyzPerSun(const std::vector<ColourSample>& fit);
+ChannelMatrix channelMatrixAt(const SunChannelMatrices& m, double sun_zenith_deg);
+// The matrix file: '#' comment lines (`header`, each line prefixed), then
+// "sun_zenith,row,L680,L550,L440" and per sun zenith (ascending) the rows X, Y, Z at 17
+// significant digits (round-trips a double exactly). Parse errors name `what` and the line.
+std::string formatSunChannelMatrices(const SunChannelMatrices& m, const std::string& header);
+SunChannelMatrices parseSunChannelMatrices(const std::string& text, const std::string& what);
 // The engine's conversion: the compiled-in luts/data/sky_colour_matrix.csv, which `sky-ref
-// colour --matrix` writes from fitChannelToXyz(fitSamples(reference)) (parsed once; a test
+// colour --matrix` writes from fitChannelToXyzPerSun(fitSamples(reference)) (parsed once; a test
 // refits it from tests/data/sky_colour_reference.csv and compares).
-const ChannelMatrix& fittedChannelToXyz();
+const SunChannelMatrices& engineChannelToXyz();
 
 // Error of a conversion on a set of samples. CIELAB is taken relative to the scene's exposure
 // white: per scene (sun zenith, camera altitude), the D65-chromaticity white whose Y is the
@@ -76,6 +90,8 @@ struct ViewError {
 };
 ViewError viewError(const ChannelMatrix& m, const ColourSample& s, double white_y);
 ConversionError conversionError(const ChannelMatrix& m, const std::vector<ColourSample>& samples);
+// Each sample converted with the matrix of its own sun zenith (as the engine converts its frame).
+ConversionError conversionError(const SunChannelMatrices& m, const std::vector<ColourSample>& samples);
 // Median / p95 / max of values (p95: the nearest-rank 95th percentile).
 Quantiles quantiles(std::vector<double> values);
 
