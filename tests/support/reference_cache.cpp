@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sky/model/atmosphere_file.h"
+#include "reference/parallel.h"
 #include "reference/scattering_orders.h"
 #include "cache_hash.h"
 #include "reference_queries.h"
@@ -52,11 +53,13 @@ bool readCache(const std::filesystem::path& file, size_t count, size_t nw, std::
 std::vector<std::vector<double>> answer(const ref::ScatteringOrdersSolver& solver,
                                         const std::vector<ReferenceQuery>& queries) {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  std::vector<std::vector<double>> out;
-  for (const ReferenceQuery& q : queries) {
-    out.push_back(solver.radiance({q.altitude_m, q.sun_zenith_deg * kDeg, q.view_zenith_deg * kDeg,
-                                   q.view_azimuth_deg * kDeg}).radiance);
-  }
+  // Every query is independent (radiance() is const): answered on all cores, in query order.
+  std::vector<std::vector<double>> out(queries.size());
+  ref::parallelFor(queries.size(), 0, [&](size_t i) {
+    const ReferenceQuery& q = queries[i];
+    out[i] = solver.radiance({q.altitude_m, q.sun_zenith_deg * kDeg, q.view_zenith_deg * kDeg,
+                              q.view_azimuth_deg * kDeg}).radiance;
+  });
   return out;
 }
 
