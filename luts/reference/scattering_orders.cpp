@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "atmosphere_tables.h"
 #include "gauss_legendre.h"
@@ -29,6 +30,11 @@ inline double lerpSun(double a, double b, double u) {
   if (a > 0 && b > 0 && (a > 1.1 * b || b > 1.1 * a)) return a * std::pow(b / a, u);
   return a + u * (b - a);
 }
+// The phase quadrature's allowed error (the earth preset's g = 0.8 integrates to 1 within 1e-6).
+constexpr double kPhaseQuadratureTolerance = 1e-3;
+// Successive orders of a physical medium shrink (the earth's ratio is ~0.35, a conservative
+// optically thick one approaches 1 from below); a solve whose orders grow past this diverges.
+constexpr double kDivergentOrderRatio = 1.5;
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -59,7 +65,34 @@ struct ScatteringOrdersSolver::Impl {
   void rayRadiance(size_t i, size_t k, bool first, const double* I_src, const double* E_src,
                    double* L) const;
   void precompute();
+  // Refuses, before the orders, a phase function the direction quadrature cannot integrate: the
+  // in-scattering integral of p over the sphere, sum_k' W_0[k][k'] (PhaseIntegral), must be 1
+  // within kPhaseQuadratureTolerance at every node. A lobe narrower than the grid (|g| -> 1:
+  // width ~ 1 - |g| rad) is missed or hit by the quadrature, not integrated, and the orders would
+  // diverge or vanish.
+  void checkPhaseQuadrature() const;
 };
+
+void ScatteringOrdersSolver::Impl::checkPhaseQuadrature() const {
+  for (size_t s = 0; s < ns; ++s) {
+    double worst = 0;
+    for (size_t i = 0; i < grid->nR(); ++i)
+      for (size_t k = 0; k < grid->nMu(); ++k) {
+        const double e = std::abs(phase->normalisation(s, i, k) - 1.0);
+        worst = std::isfinite(e) ? std::max(worst, e) : INFINITY;
+      }
+    if (!(worst <= kPhaseQuadratureTolerance)) {
+      const Component& c = atm.components[scat[s]];
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "--method orders: component '%s': its phase function (g %g) is narrower than the solver's "
+                    "direction grid integrates: the integral of the phase function over the sphere is off by %.3g "
+                    "at a node (at most %g); use --method pathtrace",
+                    c.name.c_str(), c.phase.g, worst, kPhaseQuadratureTolerance);
+      throw std::invalid_argument(msg);
+    }
+  }
+}
 
 void ScatteringOrdersSolver::Impl::rayRadiance(size_t i, size_t k, bool first, const double* I_src,
                                                const double* E_src, double* L) const {
@@ -207,6 +240,7 @@ void ScatteringOrdersSolver::Impl::precompute() {
   std::vector<PhaseFunction> phases;
   for (size_t s : scat) phases.push_back(atm.components[s].phase);
   phase = std::make_unique<PhaseIntegral>(*grid, phases, threads);
+  checkPhaseQuadrature();
   say("phase integrals done (%zu phase functions, %zu x %zu directions per node)", ns,
       grid->nMu(), grid->nPhi());
   levels = altitudeLevels(atm, opt.transport_level_fraction, opt.transport_max_step_m);
@@ -263,6 +297,13 @@ void ScatteringOrdersSolver::Impl::precompute() {
     } else {
       say("order 1 on the grid done");
     }
+    // A physical medium loses energy at every order (albedo <= 1, light escapes): successive
+    // orders shrink. Growth means the discrete operator is not the medium's (a backstop for what
+    // checkPhaseQuadrature cannot see); its answers would be meaningless, so none is given.
+    if (n >= 3 && !(ratio < kDivergentOrderRatio))
+      throw std::runtime_error("scattering orders: order " + std::to_string(n) + " is " + std::to_string(ratio) +
+                               " times order " + std::to_string(n - 1) +
+                               " (a physical medium gives < 1): the solve diverges; use --method pathtrace");
     const bool converged = opt.max_orders < 0 && !first && fraction < opt.convergence;
     if (n >= last || converged) break;
   }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <numbers>
 
 #include "sky/model/atmosphere_file.h"
@@ -34,6 +36,27 @@ TEST(ScatteringOrders, PhaseIntegralIsNormalisedAtEveryNode) {
   for (size_t p = 0; p < 2; ++p)
     for (size_t i = 0; i < 12; ++i)
       for (size_t k = 0; k < 20; ++k) EXPECT_NEAR(s.phaseNormalisation(p, i, k), 1.0, 1e-6) << p << " " << i << " " << k;
+}
+
+TEST(ScatteringOrders, RefusesAPhaseLobeNarrowerThanItsDirectionGrid) {
+  // |g| = 0.9999 (model::limits::kAsymmetry's ends): a lobe ~1e-4 rad wide, which the direction
+  // quadrature hits or misses instead of integrating (its integral over the sphere came out 166
+  // at the default grid, and the orders grew 4x per order to 1e38). Refused before any order,
+  // naming the component, its g and the method that can.
+  for (double g : {0.9999, -0.9999}) {
+    Atmosphere a = loadPreset("earth", {550});
+    ASSERT_EQ(a.components[1].name, "mie");
+    a.components[1].phase.g = g;
+    try {
+      const ScatteringOrdersSolver s(a, coarse(2));
+      ADD_FAILURE() << "g " << g << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("'mie'"), std::string::npos) << m;
+      EXPECT_NE(m.find(g > 0 ? "g 0.9999" : "g -0.9999"), std::string::npos) << m;
+      EXPECT_NE(m.find("--method pathtrace"), std::string::npos) << m;
+    }
+  }
 }
 
 TEST(ScatteringOrders, HigherOrdersAddPositiveRadianceAndConverge) {
