@@ -275,6 +275,9 @@ void printTable(const std::vector<ExtremeTableCase>& table, const test::ExtremeR
         if (ref.uncached[k]) {
           values = "-";
           note("reference not in the cache, not computed in this run (--cached-reference-only)");
+        } else if (!ref.unreferenced[k].empty()) {
+          values = "-";
+          note("the reference refuses it: `" + ref.unreferenced[k] + "`");
         } else if (x.err.count) {
           med = percent(x.err.median), p95 = percent(x.err.p95), max = percent(x.err.max);
         } else {

@@ -69,7 +69,10 @@ void runTable(const std::vector<std::string>& gated_atmospheres, bool finite_for
     EXPECT_GT(o.values, 0u);
     EXPECT_EQ(o.non_finite, 0u) << "of " << o.values << " values";
     EXPECT_EQ(o.negative, 0u) << "of " << o.values << " values";
-    if (with_reference && c.not_gated.empty()) expectWithinGate(c, o);
+    if (with_reference && c.not_gated.empty()) {
+      EXPECT_TRUE(ref.unreferenced[k].empty()) << "a gated case without a reference: " << ref.unreferenced[k];
+      expectWithinGate(c, o);
+    }
   }
 }
 
@@ -86,7 +89,7 @@ TEST_F(ExtremeTableTest, SlowTheOtherAtmospheresWithinTheirGates) {
       others.push_back(c.atmosphere);
     }
   }
-  if (others.empty()) GTEST_SKIP() << "no other atmosphere has a gate: their errors are pending re-measurement (extreme_table.cpp)";
+  ASSERT_FALSE(others.empty());
   runTable(others, false);
 }
 

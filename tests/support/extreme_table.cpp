@@ -46,8 +46,9 @@ void scaleThickness(nlohmann::json& j, double s) {
   }
 }
 
-// Gates: the relative error measured on 2026-12-18 at 78683b9 (the twilight LUTs; ExtremeTableTest's
-// printout, llvmpipe, EGL and OSMesa measured the same), times 1.25.
+// Gates: the relative error measured on 2026-12-18 at 78683b9 (the earth cases, the twilight LUTs;
+// ExtremeTableTest's printout) and at 0c59a34 (the other atmospheres, `sky-bench --extremes`),
+// llvmpipe, EGL and OSMesa measured the same, times 1.25.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
 
 }  // namespace
@@ -57,10 +58,9 @@ const std::vector<ExtremeTableCase>& extremeTable() {
   const std::string shadow =
       "no point the camera sees is sunlit: the reference is at most 3.8e-14 (2e-13 of the noon sky's brightest "
       "value, zero to rounding), so a relative error says nothing (the GPU's is a few thousand % of that zero)";
-  // The error of these is not measured with the current LUTs: their reference is one solver
-  // precompute each (over 5 CPU minutes here for g = +-0.9999); `sky-bench --extremes` computes
-  // it, then set the gate (albedo 1 measured 0.38 / 0.71 / 1.72% with the earlier LUTs).
-  const std::string pending = "not gated yet: its error is not measured (run sky-bench --extremes)";
+  const std::string unreferenced =
+      "the orders reference refuses it: the lobe of |g| = 0.9999 (~1e-4 rad) is narrower than its direction grid "
+      "integrates (sky-ref says so); finite only";
   static const std::vector<ExtremeTableCase> table = {
       {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.002611, 0.009965, 0.09972)},
       {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.06472, 0.07726, 0.2644)},
@@ -78,11 +78,12 @@ const std::vector<ExtremeTableCase>& extremeTable() {
       {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.01639, 0.01915, 0.02083)},
       {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.006552, 0.006552, 0.006717)},
       {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.01818, 0.01818, 0.03658)},
-      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, pending, {}},
-      {"mars preset", "mars", 0, 60, V::Equirect, pending, {}},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, pending, {}},
-      {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, pending, {}},
-      {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, pending, {}},
+      // Measured 2026-12-18 at 0c59a34 (`sky-bench --extremes`, the table in docs/atmosphere.md).
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.0122, 0.147, 0.255)},
+      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00570, 0.0421, 0.0798)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.00173, 0.00764, 0.0158)},
+      {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, unreferenced, {}},
+      {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,
        "refused by the atmosphere's validation (thickness below 100 m): the outcome is its message", {}},
   };
@@ -173,6 +174,7 @@ ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& case
   out.radiance.resize(cases.size());
   out.refusals.resize(cases.size());
   out.uncached.assign(cases.size(), false);
+  out.unreferenced.resize(cases.size());
   std::map<std::string, std::vector<size_t>> by_atmosphere;
   for (size_t k = 0; k < cases.size(); ++k) by_atmosphere[cases[k].atmosphere].push_back(k);
   for (const auto& [key, members] : by_atmosphere) {
@@ -192,7 +194,13 @@ ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& case
       for (size_t k : members) out.uncached[k] = true;
       continue;
     }
-    const auto rows = referenceRadiance(atm, queries, extremeCacheName(key));
+    std::vector<std::vector<double>> rows;
+    try {
+      rows = referenceRadiance(atm, queries, extremeCacheName(key));
+    } catch (const std::invalid_argument& e) {  // the solver refuses the atmosphere (its message)
+      for (size_t k : members) out.unreferenced[k] = e.what();
+      continue;
+    }
     std::vector<std::vector<double>> shared;
     const size_t per_case = static_cast<size_t>(kExtremesH * (kExtremesW / 2));
     size_t next = 0;

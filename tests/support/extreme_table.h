@@ -69,10 +69,13 @@ std::vector<ReferenceQuery> extremeCaseQueries(const ExtremeTableCase& c);
 // runs for those atmosphere keys only (the others get no rows; refusals are found for all).
 // With `cached_only`, an atmosphere whose answer is not in the cache is skipped too (its cases
 // get no rows and `uncached[k]` true) instead of running its solver.
+// A case whose atmosphere the reference solver refuses (a phase lobe narrower than its direction
+// grid) gets no rows and the solver's message in `unreferenced[k]`.
 struct ExtremeReference {
   std::vector<std::vector<std::vector<double>>> radiance;
   std::vector<std::string> refusals;
   std::vector<bool> uncached;
+  std::vector<std::string> unreferenced;
 };
 ExtremeReference extremeTableReference(const std::vector<ExtremeTableCase>& cases,
                                        const std::vector<std::string>& only = {}, bool cached_only = false);
