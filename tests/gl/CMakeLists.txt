@@ -8,7 +8,8 @@ add_executable(sky_gl_tests ${SKY_GL_TESTS} gl_test_main.cpp)
 target_include_directories(sky_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sky_gl_tests PRIVATE sky::engine sky_glad sky_ref sky_test_reference sky_test_extremes sky_warnings
   GTest::gtest)
-target_compile_definitions(sky_gl_tests PRIVATE SKY_DEMO_SCENES_DIR="${PROJECT_SOURCE_DIR}/demo/scenes")
+target_compile_definitions(sky_gl_tests PRIVATE SKY_DEMO_SCENES_DIR="${PROJECT_SOURCE_DIR}/demo/scenes"
+  SKY_COLOUR_REFERENCE="${PROJECT_SOURCE_DIR}/tests/data/sky_colour_reference.csv")
 # Wall-time ratios (the reprojection's cost test) run alone: with ctest -j they would share the
 # two cores with another llvmpipe process and measure the contention, not the passes.
 set(SKY_GL_TIMED_TESTS "CloudReprojectionTest.OneInSixteenShadesTwelveTimesFewerAndRunsFourTimesFasterAt320x180")

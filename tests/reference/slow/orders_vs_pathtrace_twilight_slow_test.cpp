@@ -1,5 +1,5 @@
 // The scattering-orders solver (all orders, default grid) against the path tracer in twilight:
-// the sun 6-18 deg below the horizon, from the ground, 1 km and 10 km, and the limb from orbit
+// the sun 5-18 deg below the horizon, from the ground, 1 km, 10 km and 100 km, and the limb from orbit
 // with the terminator across it. The path tracer runs kSeeds independent seeds; their spread
 // checks its standard error, which in twilight used to be underestimated (heavy-tailed
 // estimates: rare paths through the lit atmosphere far away), before the comparison uses it.
@@ -72,17 +72,20 @@ TEST_P(OrdersVsPathTraceTwilightSlow, AgreesWithin3SigmaOfSeedCheckedErrors) {
 
 INSTANTIATE_TEST_SUITE_P(
     Earth, OrdersVsPathTraceTwilightSlow,
-    // Samples per seed: sized from the sigma that 2e5 (8.8e6 at 102 deg) gave on 2026-12-18
-    // (docs/reference.md), sigma ~ 1 / sqrt(samples), for sigma <= 1% at every wavelength.
+    // Samples per seed: sized from the sigmas measured on 2026-12-18 (docs/reference.md) for
+    // sigma <= 1% at every wavelength. At 440 nm the estimates are heavy-tailed and sigma falls
+    // slower than 1 / sqrt(samples) (1 km: 1.91% at 2e5, 1.34% at 8e5), so 102 deg and 1 km got
+    // a margin over the 1 / sqrt estimate.
     // Sun 108 deg from the ground (astronomical twilight) is the exception: 2e5 paths per seed
     // gave sigma 42 / 9.2 / 14% at 680 / 550 / 440 nm, and 1% would take ~1700x the paths (about
     // 8 CPU hours here): the path tracer finds the high lit atmosphere by chance. That case
     // checks agreement at the path tracer's precision (sigma <= 50%), weaker evidence, and says so.
     ::testing::Values(TwilightCase{0, 96, 60, 0, 200000},           // ground, sun 6 deg below, towards it
-                      TwilightCase{0, 102, 60, 0, 2700000},         // 12 deg below
+                      TwilightCase{0, 102, 60, 0, 3500000},         // 12 deg below
                       TwilightCase{0, 108, 60, 0, 200000, 0.5},     // 18 deg below (astronomical)
-                      TwilightCase{1000, 99, 80, 30, 800000},       // 1 km
+                      TwilightCase{1000, 99, 80, 30, 1800000},      // 1 km
                       TwilightCase{10000, 105, 80, 0, 350000},      // 10 km, deep twilight
+                      TwilightCase{100e3, 95, 105, 0, 1000000},     // 100 km, below its horizon
                       TwilightCase{36000e3, 90, 171.32, 90, 100000}));  // the limb from orbit, terminator
 
 }  // namespace
