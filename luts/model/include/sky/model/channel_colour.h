@@ -51,8 +51,8 @@ std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all);
 // The engine's conversion depends on the sun: one least-squares fit per sun zenith angle of the
 // fit set (the sky's spectra at noon and in twilight need different matrices), linear in the
 // sun zenith between those angles and held beyond the first and the last (the fit set's range,
-// 15-98 deg: the sun above 15 deg changes the sky's chromaticity little, and below 98 deg the
-// sky is too dark for its colour to matter). The sun zenith is the one at the camera.
+// 15-98 deg; the eval set measures sun 0-96, so the held matrix is measured at sun 0-15 and not
+// beyond 98). The sun zenith is the one at the camera.
 struct SunChannelMatrices {
   std::vector<double> sun_zenith_deg;  // strictly ascending
   std::vector<ChannelMatrix> matrix;   // one per angle
