@@ -8,7 +8,8 @@ file(GLOB SKY_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.t
 sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/model_files.cpp FUNCTION sky::model::embeddedModelFiles
   BASE ${CMAKE_CURRENT_SOURCE_DIR} FILES ${SKY_MODEL_FILES})
 # The GLSL both languages compile sits beside its C++ header (sky/model/lut_mapping.h includes
-# it); shaders include it as "model/<file>".
+# it); shaders include it as "../model/<file>" through the link shaders/model -> here, which the
+# engine's compiled-in copy resolves to "model/<file>".
 file(GLOB SKY_MODEL_GLSL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/include/sky/model/*.glsl)
 sky_embed_files(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/model_shaders.cpp FUNCTION sky::model::embeddedModelShaders
   BASE ${CMAKE_CURRENT_SOURCE_DIR}/model/include/sky FILES ${SKY_MODEL_GLSL})

@@ -13,7 +13,7 @@
 #include "../common/ray_sphere.glsl"
 #include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
-#include "model/lut_mapping.glsl"
+#include "../model/lut_mapping.glsl"
 #include "transmittance_lookup.glsl"
 
 layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;

@@ -9,7 +9,7 @@
 #include "../contract/bindings.glsl"
 #include "../common/view.glsl"
 #include "../contract/atmosphere_block.glsl"
-#include "model/lut_mapping.glsl"
+#include "../model/lut_mapping.glsl"
 #include "transmittance_lookup.glsl"
 
 layout(location = 0) flat out vec3 sun_log_t_lower;

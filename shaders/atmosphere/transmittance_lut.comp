@@ -10,7 +10,7 @@
 #include "../contract/atmosphere_block.glsl"
 #include "medium.glsl"
 #include "optical_depth.glsl"
-#include "model/lut_mapping.glsl"
+#include "../model/lut_mapping.glsl"
 
 layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
 layout(binding = IMAGE_OUT_0, rgba32f) uniform writeonly image2D transmittance_lut;

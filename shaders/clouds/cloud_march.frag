@@ -7,7 +7,7 @@
 #include "../common/ray_sphere.glsl"
 #include "../common/view.glsl"
 #include "../contract/atmosphere_block.glsl"
-#include "model/lut_mapping.glsl"
+#include "../model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
 #include "../contract/cloud_block.glsl"
 #include "cloud_density.glsl"

@@ -13,7 +13,7 @@
 #include "../contract/bindings.glsl"
 #include "../common/view.glsl"
 #include "../contract/atmosphere_block.glsl"
-#include "model/lut_mapping.glsl"
+#include "../model/lut_mapping.glsl"
 #include "../atmosphere/transmittance_lookup.glsl"
 #if TERRAIN_CLOUDS
 #include "../common/ray_sphere.glsl"

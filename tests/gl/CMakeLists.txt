@@ -43,13 +43,14 @@ endforeach()
 gtest_discover_tests(sky_gl_tests TEST_PREFIX "egl-device." TEST_FILTER "ContextTest.*:FloatTargetTest.*"
   PROPERTIES ENVIRONMENT "SKY_TEST_BACKEND=egl-device" LABELS "gl" DISCOVERY_TIMEOUT 60)
 
-# Shader lint, part 1: glslangValidator on every stage file (includes resolved with -l; the
-# model's shared GLSL under luts/model/include/sky/model, included as "model/...").
+# Shader lint, part 1: glslangValidator on every stage file, as a bare `glslangValidator -l F`
+# (includes resolved beside each file; the model's shared GLSL, luts/model/include/sky/model, is
+# reached through the link shaders/model and included as "../model/...").
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 file(GLOB_RECURSE SKY_SHADER_STAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
   ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 foreach(stage ${SKY_SHADER_STAGES})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/shaders ${stage})
-  add_test(NAME "glslang.${rel}" COMMAND ${GLSLANG_VALIDATOR} -l -I${PROJECT_SOURCE_DIR}/luts/model/include/sky ${stage})
+  add_test(NAME "glslang.${rel}" COMMAND ${GLSLANG_VALIDATOR} -l ${stage})
   set_tests_properties("glslang.${rel}" PROPERTIES LABELS "lint")
 endforeach()
