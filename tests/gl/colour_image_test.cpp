@@ -41,12 +41,7 @@ TEST_F(ColourImageTest, LutSkyInColourAgainstTheFullSpectrumWithinMeasuredBounds
   size_t matched = 0;
   for (double sun : {0.0, 30.0, 60.0, 80.0, 90.0, 96.0}) {
     for (double alt : {0.0, 1000.0, 10000.0}) {
-      Scene s;
-      s.width = kW;
-      s.height = kH;
-      s.camera.projection = Projection::Equirect;
-      s.camera.altitude_m = alt;
-      s.sun.zenith_deg = sun;
+      Scene s = equirectScene(kW, kH, alt, sun);
       s.sky.sun_disc = false;
       r.setScene(s);
       r.renderFrame();

@@ -23,6 +23,18 @@ inline bool passDue(Renderer& r, const std::string& pass) {
   return std::find(due.begin(), due.end(), pass) != due.end();
 }
 
+// The equirect capture the accuracy tests compare with the reference's grid: w x h pixels around
+// the sun's azimuth, the camera at `altitude_m` above the origin, the sun at `sun_zenith_deg`.
+inline Scene equirectScene(int w, int h, double altitude_m, double sun_zenith_deg) {
+  Scene s;
+  s.width = w;
+  s.height = h;
+  s.camera.projection = Projection::Equirect;
+  s.camera.altitude_m = altitude_m;
+  s.sun.zenith_deg = sun_zenith_deg;
+  return s;
+}
+
 class GlTest : public ::testing::Test {
  protected:
   void SetUp() override { errors_before_ = glContext().glErrorCount(); }

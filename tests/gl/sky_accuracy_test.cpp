@@ -42,12 +42,7 @@ Stats measure(MultipleScatteringModel model, const std::vector<std::vector<doubl
   size_t qi = 0;
   for (double alt : kAccuracyAltitudes) {
     for (double sun : kAccuracySunZeniths) {
-      Scene s;
-      s.width = kW;
-      s.height = kH;
-      s.camera.projection = Projection::Equirect;
-      s.camera.altitude_m = alt;
-      s.sun.zenith_deg = sun;
+      Scene s = equirectScene(kW, kH, alt, sun);
       s.sky.multiple_scattering = model;
       renderer.setScene(s);
       renderer.renderFrame();

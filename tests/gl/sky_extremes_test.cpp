@@ -20,13 +20,7 @@ class SkyExtremesTest : public GlTest {};
 constexpr int kW = kExtremesW, kH = kExtremesH;
 
 Image capture(Renderer& r, const ExtremeCase& c, int w, int h) {
-  Scene s;
-  s.width = w;
-  s.height = h;
-  s.camera.projection = Projection::Equirect;
-  s.camera.altitude_m = c.altitude_m;
-  s.sun.zenith_deg = c.sun_zenith_deg;
-  r.setScene(s);
+  r.setScene(equirectScene(w, h, c.altitude_m, c.sun_zenith_deg));
   r.renderFrame();
   return r.readRadiance();
 }

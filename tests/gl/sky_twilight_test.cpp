@@ -86,12 +86,7 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
   size_t qi = 0;
   for (double alt : kTwilightAltitudes) {
     for (double sun : kTwilightSunZeniths) {
-      Scene s;
-      s.width = kTwilightW;
-      s.height = kTwilightH;
-      s.camera.projection = Projection::Equirect;
-      s.camera.altitude_m = alt;
-      s.sun.zenith_deg = sun;
+      Scene s = equirectScene(kTwilightW, kTwilightH, alt, sun);
       s.sky.sun_disc = false;
       renderer.setScene(s);
       renderer.renderFrame();
