@@ -69,7 +69,7 @@ int run(int argc, char** argv) {
     for (const sky::PassTime& t : renderer.renderFrame()) {
       const std::string name(t.name);
       if (f == 0) order.push_back(name);
-      gpu[name].push_back(t.gpu_ms);
+      if (t.gpu_ms >= 0) gpu[name].push_back(t.gpu_ms);  // -1: the driver's time was impossible
       cpu[name].push_back(t.cpu_ms);
     }
   }
@@ -82,10 +82,17 @@ int run(int argc, char** argv) {
   std::printf("  steady frames:\n");
   nlohmann::json passes = nlohmann::json::array();
   for (const std::string& name : order) {
-    const double g = median(gpu[name]), c = median(cpu[name]);
-    std::printf("  pass %-18s gpu %9.3f ms   wall %9.3f ms   %lld samples/pixel\n", name.c_str(), g, c,
+    const double c = median(cpu[name]);
+    const std::vector<double>& g = gpu[name];
+    char gpu_text[32] = "      n/a";
+    if (!g.empty()) std::snprintf(gpu_text, sizeof gpu_text, "%9.3f", median(g));
+    std::printf("  pass %-18s gpu %s ms   wall %9.3f ms   %lld samples/pixel\n", name.c_str(), gpu_text, c,
                 samplesPerPixel(renderer.plan(), name));
-    passes.push_back({{"name", name}, {"gpu_ms", g}, {"wall_ms", c}, {"frames", frames}});
+    // gpu_ms: the median of the frames whose GPU time the driver gave plausibly (gpu_frames of
+    // them); null when none did.
+    passes.push_back({{"name", name},
+                      {"gpu_ms", g.empty() ? nlohmann::json(nullptr) : nlohmann::json(median(g))},
+                      {"gpu_frames", g.size()}, {"wall_ms", c}, {"frames", frames}});
   }
   for (const std::string& o : outs) {
     const bool png = sky::cli::Flags::extensionIs(o, ".png");

@@ -269,18 +269,24 @@ void timeRow(sky::Renderer& renderer, Result& res, int frames) {
     double l = 0, v = 0, k = 0, lg = 0, vg = 0, kg = 0;
     for (const sky::PassTime& t : renderer.renderFrame()) {
       per_pass[std::string(t.name)].push_back(t.cpu_ms);
-      if (groups.lut.count(t.name)) l += t.cpu_ms, lg += t.gpu_ms;
-      else if (groups.view.count(t.name)) v += t.cpu_ms, vg += t.gpu_ms;
-      else if (groups.sky.count(t.name)) k += t.cpu_ms, kg += t.gpu_ms;
+      // An impossible GPU time (-1) makes its group's sum for this frame unavailable (NaN).
+      const double g = t.gpu_ms < 0 ? std::nan("") : t.gpu_ms;
+      if (groups.lut.count(t.name)) l += t.cpu_ms, lg += g;
+      else if (groups.view.count(t.name)) v += t.cpu_ms, vg += g;
+      else if (groups.sky.count(t.name)) k += t.cpu_ms, kg += g;
       else throw std::logic_error("pass " + std::string(t.name) + " ran but is not in the plan of an uncached frame");
     }
     lut.push_back(l), view.push_back(v), sky.push_back(k);
     total.push_back(l + v + k), steady.push_back(v + k);
-    lut_gpu.push_back(lg), view_gpu.push_back(vg), sky_gpu.push_back(kg);
+    for (auto [sum, list] : {std::pair{lg, &lut_gpu}, std::pair{vg, &view_gpu}, std::pair{kg, &sky_gpu}}) {
+      if (!std::isnan(sum)) list->push_back(sum);
+    }
   }
   res.lut_ms = median(lut), res.view_ms = median(view), res.sky_ms = median(sky);
   res.total_ms = median(total), res.steady_ms = median(steady);
-  res.lut_gpu_ms = median(lut_gpu), res.view_gpu_ms = median(view_gpu), res.sky_gpu_ms = median(sky_gpu);
+  // Medians of the frames whose GPU times were possible; NaN (an empty CSV field) if none was.
+  const auto gpuMedian = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : median(v); };
+  res.lut_gpu_ms = gpuMedian(lut_gpu), res.view_gpu_ms = gpuMedian(view_gpu), res.sky_gpu_ms = gpuMedian(sky_gpu);
   for (const auto& [name, v] : per_pass) res.pass_ms[name] = median(v);
   // The plan of the last frame: every pass, since the LUTs were invalidated before it.
   double evaluations = 0;

@@ -30,7 +30,9 @@ namespace sky {
 
 struct PassTime {
   std::string_view name;  // the pass's name (frame_plan.h), valid for the renderer's lifetime
-  double gpu_ms = 0;      // GL_TIME_ELAPSED (0 unless timing is on)
+  // GL_TIME_ELAPSED (0 unless timing is on). Synchronous timing: -1 where the driver's result is
+  // impossible, longer than the pass's wall time (llvmpipe after compute-only passes).
+  double gpu_ms = 0;
   double cpu_ms = 0;      // wall time of the pass after glFinish (synchronous timing only)
   // Shader invocations the driver counted (synchronous timing with pipeline statistics, else -1).
   long long fragment_invocations = -1, compute_invocations = -1;

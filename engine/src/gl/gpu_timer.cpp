@@ -32,6 +32,7 @@ void GpuTimers::beginFrame(size_t passes) {
       f.pending = false;
     }
     latest_ms_.assign(passes, 0.0);
+    wall_ms_.assign(passes, 0.0);
     passes_ = passes;
     if (mode_ == TimingMode::Synchronous) {
       statistics_supported_ = hasPipelineStatistics();
@@ -73,7 +74,9 @@ double GpuTimers::end(size_t pass) {
   f.pending = true;
   if (mode_ != TimingMode::Synchronous) return 0.0;
   glFinish();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  wall_ms_[pass] = wall_ms;
+  return wall_ms;
 }
 
 double GpuTimers::gpuMs(size_t pass) {
@@ -82,7 +85,11 @@ double GpuTimers::gpuMs(size_t pass) {
     Frame& f = frames_[current_];
     GLuint64 ns = 0;
     if (f.used[pass]) glGetQueryObjectui64v(f.queries[pass].id(), GL_QUERY_RESULT, &ns);
-    return static_cast<double>(ns) * 1e-6;
+    const double ms = static_cast<double>(ns) * 1e-6;
+    // The pass ran between two glFinish calls, so its GPU time cannot exceed that wall time. llvmpipe
+    // breaks this: a draw timed after compute-only passes reads the clock since boot (hours).
+    if (f.used[pass] && ms > wall_ms_[pass] + kWallSlackMs) return -1.0;
+    return ms;
   }
   return latest_ms_[pass];
 }

@@ -28,6 +28,7 @@ class GpuTimers {
   // Ends pass `pass`; returns its wall time in ms (synchronous mode; 0 otherwise).
   double end(size_t pass);
   // GPU ms of pass `pass`: this frame's (synchronous) or the newest finished frame's (queries).
+  // Synchronous: -1 where the driver's result is impossible (longer than the pass's wall time).
   double gpuMs(size_t pass);
   // Fragment and compute shader invocations of pass `pass` in this frame (synchronous mode with
   // pipeline statistics; -1 otherwise).
@@ -35,7 +36,8 @@ class GpuTimers {
   long long computeInvocations(size_t pass) { return statistic(pass, 1); }
 
  private:
-  static constexpr size_t kFrames = 4;  // frames in flight for queries mode
+  static constexpr size_t kFrames = 4;         // frames in flight for queries mode
+  static constexpr double kWallSlackMs = 0.5;  // clock granularity between the two clocks
   struct Frame {
     std::vector<Query> queries;
     std::vector<bool> used;
@@ -50,6 +52,7 @@ class GpuTimers {
   std::array<Frame, kFrames> frames_;
   size_t current_ = 0, passes_ = 0;
   std::vector<double> latest_ms_;
+  std::vector<double> wall_ms_;  // synchronous: this frame's wall time per pass
   std::chrono::steady_clock::time_point start_;
 };
 
