@@ -25,7 +25,9 @@ constexpr size_t kMaxComponents = 16;
 // 2 degree cell overestimates it by tens of percent (measured against the path tracer: +31% at
 // order 2, sun 5 deg below the horizon). Where the neighbours differ by more than 10%, the
 // interpolation is geometric (exact for an exponential); below that linear and geometric differ
-// by < (ln 1.1)^2 / 8 = 0.11%, so the switch is seamless.
+// by < (ln 1.1)^2 / 8 = 0.11%, so the switch is seamless. The ground irradiance per mu_s node
+// falls the same way and is interpolated the same way (linearly it made the ground seen from 0 m
+// at sun 96 deg 9.3% too bright against the hemisphere integral of the solver's own sky).
 inline double lerpSun(double a, double b, double u) {
   if (a > 0 && b > 0 && (a > 1.1 * b || b > 1.1 * a)) return a * std::pow(b / a, u);
   return a + u * (b - a);
@@ -213,7 +215,7 @@ void ScatteringOrdersSolver::Impl::rayRadiance(size_t i, size_t k, bool first, c
             size_t j0;
             double u;
             g.muSWeights(mu_s_g, j0, u);
-            E = (1 - u) * E_src[j0 * nl + w] + u * E_src[(j0 + 1) * nl + w];
+            E = lerpSun(E_src[j0 * nl + w], E_src[(j0 + 1) * nl + w], u);
           }
           Lr[jl * nl + w] += T[w] * atm.ground_albedo[w] / std::numbers::pi * E;
         }
@@ -412,7 +414,7 @@ SkyRadiance ScatteringOrdersSolver::radiance(const ViewQuery& q) const {
     g.muSWeights(mu_s_g, j0, u);
     const Spectrum tau = opticalDepthFromColumns(atm, total);
     for (size_t w = 0; w < m.nl; ++w) {
-      const double E = (1 - u) * m.E_total[j0 * m.nl + w] + u * m.E_total[(j0 + 1) * m.nl + w];
+      const double E = lerpSun(m.E_total[j0 * m.nl + w], m.E_total[(j0 + 1) * m.nl + w], u);
       out.radiance[w] += std::exp(-tau[w]) * atm.ground_albedo[w] / std::numbers::pi * E;
     }
   }

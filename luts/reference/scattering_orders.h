@@ -30,6 +30,11 @@
 
 namespace sky::ref {
 
+// Raised whenever the solver's answers change for the same options (a fix, not a resolution
+// knob): the reference caches of the tests put it in their keys, so a build after the change
+// recomputes instead of reading answers of the earlier solver.
+constexpr int kOrdersSolverRevision = 2;
+
 struct OrdersOptions {
   int max_orders = -1;        // -1: until converged; N >= 1: orders 1..N
   double convergence = 1e-3;  // stop when an order adds less than this fraction

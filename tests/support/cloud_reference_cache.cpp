@@ -9,6 +9,7 @@
 
 #include "cache_hash.h"
 #include "reference/cloud_scene.h"
+#include "reference/scattering_orders.h"
 
 namespace sky::test {
 namespace {
@@ -19,7 +20,7 @@ std::string cacheKey(const Scene& s, const ref::CloudImageOptions& o) {
   const CloudsDesc& c = s.clouds;
   std::ostringstream k;
   k.precision(17);
-  k << "cloud-ref-v1|" << s.atmosphere.preset << "|" << s.atmosphere.file << "|" << s.sun.zenith_deg << ","
+  k << "cloud-ref-v1|orders r" << ref::kOrdersSolverRevision << "|" << s.atmosphere.preset << "|" << s.atmosphere.file << "|" << s.sun.zenith_deg << ","
     << s.sun.azimuth_deg << "|" << s.camera.altitude_m << "," << static_cast<int>(s.camera.projection) << ","
     << s.camera.heading_deg << "," << s.camera.pitch_deg << "," << s.camera.fov_deg << "|" << s.width << "x"
     << s.height << "|" << c.bottom_m << "," << c.top_m << "," << c.coverage << "," << c.cloud_type << ","

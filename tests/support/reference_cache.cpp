@@ -24,7 +24,7 @@ std::filesystem::path cacheFile(const ref::Atmosphere& atm, const std::vector<Re
   key.precision(17);
   // The solver's resolution is part of the key, so a change of its defaults recomputes.
   const ref::OrdersOptions opt;
-  key << ref::atmosphereToJson(atm).dump() << "|orders|" << opt.convergence << "," << opt.order_cap << ","
+  key << ref::atmosphereToJson(atm).dump() << "|orders r" << ref::kOrdersSolverRevision << "|" << opt.convergence << "," << opt.order_cap << ","
       << opt.grid.n_r << "," << opt.grid.n_mu_s << "," << opt.grid.n_mu_half << "," << opt.grid.n_phi << ","
       << opt.grid.twilight_node_share << "," << opt.grid.twilight_knee_deg << "," << opt.grid.mu_distance_share << ","
       << opt.table_r << "," << opt.table_x << "," << opt.table_sun_u << "," << opt.transport_level_fraction << ","

@@ -28,6 +28,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr int kSeeds = 4;
 constexpr double kSpreadLow = 0.10, kSpreadHigh = 2.5;
+// Measured 2026-12-18: at most 0.83% (sun 93, 680 nm) over sun 85-105; bound x 1.25.
+constexpr double kGroundTolerance = 0.0104;
 
 struct TwilightCase {
   double altitude, sun_zenith, view_zenith, view_azimuth;
@@ -81,12 +83,36 @@ INSTANTIATE_TEST_SUITE_P(
     // 8 CPU hours here): the path tracer finds the high lit atmosphere by chance. That case
     // checks agreement at the path tracer's precision (sigma <= 50%), weaker evidence, and says so.
     ::testing::Values(TwilightCase{0, 96, 60, 0, 200000},           // ground, sun 6 deg below, towards it
+                      TwilightCase{0, 96, 120, 0, 400000},          // the ground itself seen from 0 m
                       TwilightCase{0, 102, 60, 0, 3500000},         // 12 deg below
                       TwilightCase{0, 108, 60, 0, 200000, 0.5},     // 18 deg below (astronomical)
                       TwilightCase{1000, 99, 80, 30, 1800000},      // 1 km
                       TwilightCase{10000, 105, 80, 0, 350000},      // 10 km, deep twilight
                       TwilightCase{100e3, 95, 105, 0, 1000000},     // 100 km, below its horizon
                       TwilightCase{36000e3, 90, 171.32, 90, 100000}));  // the limb from orbit, terminator
+
+// The ground seen from 0 m is (albedo / pi) E, E the ground irradiance the solver stores per mu_s
+// node; in twilight E falls by ~e per degree and between two nodes must be interpolated as the
+// sky is (geometrically where they differ by > 10%). Interpolated linearly, the ground at sun
+// zenith 96 deg came out 9.3% brighter than the hemisphere integral of the solver's own sky
+// (irradiance(): 16 x 24 Gauss-Legendre directions, which a 48 x 36 rule confirmed to 1e-4 at
+// sun 96). Bound: the measured agreement (printed) with headroom, docs/reference.md.
+using OrdersGroundTwilightSlow = EarthOrdersSuite<double>;
+
+TEST_P(OrdersGroundTwilightSlow, GroundRadianceIsAlbedoOverPiTimesTheSkyIrradiance) {
+  const double sun = GetParam();
+  const SkyIrradiance e = solver_->irradiance(0, sun * kDeg);
+  const SkyRadiance g = solver_->radiance({0, sun * kDeg, 120 * kDeg, 0});
+  for (size_t w = 0; w < 3; ++w) {
+    const double want = atm_->ground_albedo[w] / std::numbers::pi * (e.diffuse[w] + e.direct[w]);
+    const double rel = g.radiance[w] / want - 1;
+    std::printf("sun %5.1f %3.0f nm: ground %.7g, albedo / pi x E %.7g, %+.3f%%\n", sun, atm_->wavelengths_nm[w],
+                g.radiance[w], want, 100 * rel);
+    EXPECT_LT(std::abs(rel), kGroundTolerance) << atm_->wavelengths_nm[w] << " nm";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Earth, OrdersGroundTwilightSlow, ::testing::Values(85.0, 90.0, 93.0, 96.0, 99.0, 102.0, 105.0));
 
 }  // namespace
 }  // namespace sky::ref
