@@ -374,7 +374,8 @@ std::string csvText(const std::vector<Result>& results, const sky::ContextInfo& 
       const auto it = r.pass_ms.find(p);
       o << num(it == r.pass_ms.end() ? 0.0 : it->second) << ",";
     }
-    o << num(r.lut_gpu_ms) << "," << num(r.view_gpu_ms) << "," << num(r.sky_gpu_ms) << ",";
+    const auto gpu = [](double ms) { return std::isnan(ms) ? std::string() : num(ms); };  // empty: unavailable
+    o << gpu(r.lut_gpu_ms) << "," << gpu(r.view_gpu_ms) << "," << gpu(r.sky_gpu_ms) << ",";
     for (const char* p : {"transmittance_lut", "multiple_scattering_lut", "irradiance_lut", "sky_view_lut"}) {
       const auto it = r.samples.find(p);
       o << (it == r.samples.end() ? 0 : it->second) << ",";
