@@ -35,12 +35,12 @@ struct Thresholds {
   double ground_median, ground_max, median, p95, max, night_abs;
 };
 // Test quality (8x4, multiple scattering 8x8), measured 2026-12-18 (EGL, marched irradiance, the
-// mu_s map with a texel centre on the horizon, lutHorizonSplit): ground row median 3.3%, max
-// 19.4%; all rows median 0.93%, p95 11.2%, max 19.4%. The max is the ground texel with the sun
-// 6 deg below the horizon (E 1/200 of its value at the horizon), which this map samples and the
-// previous one (6.9% max) did not: the 8x8 multiple-scattering LUT has one texel per 6 deg in the
-// shadow there. Bounds: the measurement + 25%.
-constexpr Thresholds kTestQuality{0.042, 0.243, 0.012, 0.14, 0.243, 4.2e-3};
+// mu_s map with a texel centre on the horizon, lutHorizonSplit, the sqrt altitude axis): ground
+// row median 1.6%, max 7.7%; all rows median 0.72%, p95 5.9%, max 10.4%; night 2.7e-7. With the
+// altitude linear: ground 3.3% / 19.4% (the ground texel with the sun 6 deg below the horizon,
+// E 1/200 of its value at the horizon), all rows 0.93% / 11.2% / 19.4%. Bounds: the measurement
+// + 25% (night: the earlier 4.2e-3).
+constexpr Thresholds kTestQuality{0.0203, 0.0963, 0.009, 0.0738, 0.130, 4.2e-3};
 // Default quality (64x16, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, a bake of
 // 13 min on 2 idle cores), measured (marched irradiance, EGL, 2026-12-18) with the previous mu_s
 // map (one sqrt axis, 2ea8199-era LUTs): ground row median 2.4%, max 51% (the twilight texels,

@@ -97,7 +97,7 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
   std::ostringstream key;
   key.precision(17);
   const ref::GridResolution grid = lutReferenceSolverOptions().grid;  // the solver's grid is part of the key
-  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v2|orders-all-query-4gl-0.5H|grid " << grid.n_r << ","
+  key << ref::atmosphereToJson(atm).dump() << "|lut-bake-v3|orders-all-query-4gl-0.5H r" << ref::kOrdersSolverRevision << "|grid " << grid.n_r << ","
       << grid.n_mu_s << "," << grid.n_mu_half << "," << grid.n_phi << "," << grid.twilight_node_share << ","
       << grid.twilight_knee_deg << "," << grid.mu_distance_share << "|ms " << q.multiple_scattering_size
       << " quad " << spec.ms_quadrature.cosines_per_side << "x" << spec.ms_quadrature.azimuths << "|irr "

@@ -38,16 +38,19 @@ struct Thresholds {
   double day_median, day_max, median, p95, max, night_abs;
 };
 // Measured (docs/luts.md) + headroom; default quality = SKY_LUT_TEST_QUALITY=default.
-// Test quality (8x8), measured 2026-12-18 (EGL and OSMesa): sun above the horizontal median 2.3%,
-// max 12.9%; with twilight texels median 4.1%, p95 24%, max 113% (worst at 34 km, mu_s -0.16, the
-// sun below the point's horizon); night 2.6e-6. Bounds: measured x 1.25 (night: the earlier 5.5e-4).
+// Test quality (8x8), measured 2026-12-18 (EGL and OSMesa) with the sqrt altitude axis: sun
+// above the horizontal median 1.1%, max 14.9%; with twilight texels median 2.2%, p95 18%, max 46%
+// (worst at 31 km, mu_s -0.098, 440 nm, the sun below the point's horizon); night 4.8e-5. With the
+// altitude linear: 2.3% / 12.9%; 4.1% / 24% / 113% (34 km, mu_s -0.16); night 2.6e-6. Bounds:
+// measured x 1.25 (night: the earlier 5.5e-4).
 // The day median doubled (from 0.99%) when the GPU's order-1 cosines became clustered at the
 // horizon (v^2 on two panels per side, directional_ms_lut.comp) and the mu_s axis was split at the
 // point's horizon (half the texels in its shadow): the bake still projects with plain 2 x 8
 // Gauss-Legendre cosines, so the two quadratures of the horizon's jump now differ; the twilight
 // p95 and max fell from 49% and 264%.
-constexpr Thresholds kTestQuality{0.0284, 0.16, 0.051, 0.30, 1.41, 5.5e-4};
-// Default quality (32x32), measured: sun above the horizontal median 0.35%, max 15.1% (h 0,
+constexpr Thresholds kTestQuality{0.0139, 0.186, 0.027, 0.225, 0.574, 5.5e-4};
+// Default quality (32x32; SKY_LUT_TEST_QUALITY=default, not in ctest), measured with the altitude
+// linear: sun above the horizontal median 0.35%, max 15.1% (h 0,
 // mu_s 0.084); with twilight texels median 0.40%, p95 4.0%, max 15.1%; night 6.5e-6.
 constexpr Thresholds kDefaultQuality{0.0045, 0.19, 0.005, 0.05, 0.19, 8.2e-6};
 

@@ -35,17 +35,18 @@ struct Thresholds {
 };
 // One per case of lutTestSpec().sky_views.
 // Test quality (48x28, multiple scattering 8x8), measured 2026-12-18 (EGL; OSMesa the same) with
-// the horizon-split maps and the sky-view rows texel-centred per half: 100 m / 30 deg median
-// 0.81%, p95 3.8%, max 4.9%; 1 km / 80 deg 4.0%, 10.3%, 13.0%; 10 km / 94 deg (twilight) 6.7%,
-// 26%, 31% (325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0. The 1 km / 80
-// deg case was 2.0 / 4.8 / 6.8% with the earlier maps: at this size the multiple-scattering LUT
-// has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at the ground) against a sqrt axis's 0.016,
-// 0.14, 0.39, 0.77, and the sun at mu_s 0.17 falls in its widest gap; at the default size (16
-// day texels) SkyAccuracyTest's day sky is 0.19 / 0.65 / 2.15% (0.20 / 0.99 / 2.30% with the
-// earlier maps). Bounds: measured x 1.25.
-constexpr Thresholds kTestQuality[3] = {{0.012, 0.048, 0.062, 1e-4}, {0.050, 0.129, 0.163, 1e-4}, {0.084, 0.33, 0.39, 1e-4}};
-// Default quality (192x108, multiple scattering 32x32), measured: 0.35%, 1.6%, 2.4%; 0.69%, 2.4%,
-// 3.5%; twilight 23.7%, 35.2%, 36.6%.
+// the horizon-split maps, the sky-view rows texel-centred per half and the multiple-scattering
+// LUT's sqrt altitude axis: 100 m / 30 deg median 0.47%, p95 1.6%, max 2.0%; 1 km / 80 deg 3.4%,
+// 8.9%, 10.4%; 10 km / 94 deg (twilight) 10.5%, 33%, 37% (6.7%, 26%, 31% with the altitude linear:
+// 8 rows of the sqrt axis put 4.9 and 11 km around the camera, the linear ones 8.6 and 17 km;
+// 325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0. At this size the
+// multiple-scattering LUT has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at the ground), and
+// the sun at mu_s 0.17 of the 1 km / 80 deg case falls in its widest gap; at the default size (16
+// day texels, 32 rows) SkyAccuracyTest's day sky is 0.13 / 0.50 / 2.0%. Bounds: measured x 1.25.
+constexpr Thresholds kTestQuality[3] = {{0.0059, 0.020, 0.025, 1e-4}, {0.043, 0.111, 0.130, 1e-4}, {0.131, 0.413, 0.468, 1e-4}};
+// Default quality (192x108, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, not in
+// ctest), measured before the twilight LUTs and the sqrt altitude axis: 0.35%, 1.6%, 2.4%; 0.69%,
+// 2.4%, 3.5%; twilight 23.7%, 35.2%, 36.6%.
 constexpr Thresholds kDefaultQuality[3] = {{0.0044, 0.021, 0.030, 1e-4}, {0.0087, 0.031, 0.044, 1e-4}, {0.30, 0.44, 0.46, 1e-4}};
 
 TEST_F(SkyViewLutTest, MatchesTheReferenceBakeTexelByTexel) {

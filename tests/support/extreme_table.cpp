@@ -46,9 +46,10 @@ void scaleThickness(nlohmann::json& j, double s) {
   }
 }
 
-// Gates: the relative error measured on 2026-12-18 at 78683b9 (the earth cases, the twilight LUTs;
-// ExtremeTableTest's printout) and at 0c59a34 (the other atmospheres, `sky-bench --extremes`),
-// llvmpipe, EGL and OSMesa measured the same, times 1.25.
+// Gates: the relative error measured on 2026-12-18 with the multiple-scattering and irradiance
+// LUTs' sqrt altitude axis and the orders reference's geometric ground-irradiance interpolation
+// (`sky-bench --extremes`, docs/atmosphere.md), llvmpipe, EGL and OSMesa measured the same,
+// times 1.25.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
 
 }  // namespace
@@ -62,26 +63,25 @@ const std::vector<ExtremeTableCase>& extremeTable() {
       "the orders reference refuses it: the lobe of |g| = 0.9999 (~1e-4 rad) is narrower than its direction grid "
       "integrates (sky-ref says so); finite only";
   static const std::vector<ExtremeTableCase> table = {
-      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.002611, 0.009965, 0.09972)},
-      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.06472, 0.07726, 0.2644)},
-      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.02208, 0.04972, 0.213)},
-      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.03883, 0.1544, 0.2861)},
-      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00214, 0.008655, 0.02002)},
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.0018, 0.00884, 0.021)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.00247, 0.0148, 0.0768)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.019, 0.0401, 0.131)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.0155, 0.132, 0.298)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.0021, 0.00525, 0.0201)},
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
-      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.001687, 0.007121, 0.01488)},
-      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.002834, 0.004199, 0.01389)},
-      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.002258, 0.003766, 0.004616)},
-      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.002961, 0.004039, 0.008163)},
-      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.002769, 0.003887, 0.02417)},
-      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.01608, 0.01913, 0.02094)},
-      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.1436, 0.2307, 0.2321)},
-      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.01639, 0.01915, 0.02083)},
-      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.006552, 0.006552, 0.006717)},
-      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.01818, 0.01818, 0.03658)},
-      // Measured 2026-12-18 at 0c59a34 (`sky-bench --extremes`, the table in docs/atmosphere.md).
-      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.0122, 0.147, 0.255)},
-      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00570, 0.0421, 0.0798)},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.00173, 0.00764, 0.0158)},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000812, 0.00573, 0.0112)},
+      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.00218, 0.00354, 0.0136)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.0018, 0.00246, 0.00439)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00224, 0.00328, 0.00796)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.00225, 0.00294, 0.0218)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.0137, 0.0168, 0.019)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.0285, 0.0913, 0.202)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.0135, 0.0168, 0.0189)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.00582, 0.00582, 0.0065)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.0374, 0.0374, 0.0508)},
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.00905, 0.151, 0.236)},
+      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00414, 0.0425, 0.0657)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.000846, 0.00634, 0.0116)},
       {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,

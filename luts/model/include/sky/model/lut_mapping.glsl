@@ -77,7 +77,13 @@ LUT_FN vec2 sunTransmittanceRMuSFromUv(Number Rg, Number Rt, Number alpha, vec2 
   return vec2(r, min(lo + (1.0 - lo) * x * x, 1.0));
 }
 
-// Multiple-scattering and irradiance LUTs: altitude linear in [0, Rt - Rg]; the sun relative to
+// Multiple-scattering and irradiance LUTs: altitude as y = sqrt(h / (Rt - Rg)), so rows crowd at
+// the ground (earth, 32 rows: the first above the ground at 62 m, the last 3.8 km below the top).
+// In twilight the field near the ground changes fastest with altitude: a point 1 km up sees the
+// sun 1 deg less deep below its horizon, and the field falls by ~e per degree. With altitude
+// linear (1.9 km per row) the ground seen from 1 km at sun zenith 96 deg was 15-38% too bright
+// near the horizon and the twilight test's sun 90-102 deg p95 was 12.1%; with the sqrt map 3.6%
+// (docs/atmosphere.md, "Twilight and the limb"). The sun relative to
 // the horizon seen from the point (mu_h = -sqrt(1 - (Rg / r)^2), the cosine of its zenith angle),
 // in two pieces that meet at the unit coordinate x_b (lutHorizonSplit):
 //   x in [x_b, 1] (sun above that horizon): mu_s = mu_h + (1 - mu_h) u^2, u = (x - x_b) / (1 - x_b),
@@ -123,10 +129,11 @@ LUT_FN Number muSFromHUnit(Number Rg, Number h, Number x, Number n) {
 }
 LUT_FN vec2 multipleScatteringUvFromHMuS(Number Rg, Number Rt, Number h, Number mu_s, vec2 size) {
   return vec2(texelCoordFromUnit(unitFromHMuS(Rg, h, mu_s, size.x), size.x),
-              texelCoordFromUnit(clamp(h / (Rt - Rg), 0.0, 1.0), size.y));
+              texelCoordFromUnit(sqrt(clamp(h / (Rt - Rg), 0.0, 1.0)), size.y));
 }
 LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 size) {
-  const Number h = unitFromTexelCoord(uv.y, size.y) * (Rt - Rg);
+  const Number y = unitFromTexelCoord(uv.y, size.y);
+  const Number h = y * y * (Rt - Rg);
   return vec2(h, muSFromHUnit(Rg, h, unitFromTexelCoord(uv.x, size.x), size.x));
 }
 
@@ -176,7 +183,7 @@ LUT_FN vec2 skyViewZenithAzimuthFromUv(Number Rg, Number r, vec2 uv, vec2 size) 
   return vec2(theta, 2.0 * 3.14159265358979 * uv.x);
 }
 
-// Irradiance LUT (Bruneton 2017): horizontal-plane irradiance E(h, mu_s), linear in both.
+// Irradiance LUT: horizontal-plane irradiance E(h, mu_s), the multiple-scattering LUT's map.
 LUT_FN vec2 irradianceUvFromHMuS(Number Rg, Number Rt, Number h, Number mu_s, vec2 size) {
   return multipleScatteringUvFromHMuS(Rg, Rt, h, mu_s, size);
 }
