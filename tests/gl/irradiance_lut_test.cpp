@@ -35,8 +35,9 @@ struct Thresholds {
   double ground_median, ground_max, median, p95, max, night_abs;
 };
 // Test quality (8x4, multiple scattering 8x8), measured 2026-12-18 (EGL, marched irradiance, the
-// mu_s map with a texel centre on the horizon, lutHorizonSplit, the sqrt altitude axis): ground
-// row median 1.6%, max 7.7%; all rows median 0.72%, p95 5.9%, max 10.4%; night 2.7e-7. With the
+// mu_s map with a texel centre on the horizon, lutHorizonSplit, the sqrt altitude axis, 4 explicit
+// orders): ground row median 1.5%, max 7.8%; all rows median 0.74%, p95 5.9%, max 10.4%; night
+// 2.3e-7. With the
 // altitude linear: ground 3.3% / 19.4% (the ground texel with the sun 6 deg below the horizon,
 // E 1/200 of its value at the horizon), all rows 0.93% / 11.2% / 19.4%. Bounds: the measurement
 // + 25% (night: the earlier 4.2e-3).

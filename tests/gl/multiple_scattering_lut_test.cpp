@@ -38,8 +38,9 @@ struct Thresholds {
   double day_median, day_max, median, p95, max, night_abs;
 };
 // Measured (docs/luts.md) + headroom; default quality = SKY_LUT_TEST_QUALITY=default.
-// Test quality (8x8), measured 2026-12-18 (EGL and OSMesa) with the sqrt altitude axis: sun
-// above the horizontal median 1.1%, max 14.9%; with twilight texels median 2.2%, p95 18%, max 46%
+// Test quality (8x8), measured 2026-12-18 (EGL and OSMesa) with the sqrt altitude axis and 4
+// explicit orders: sun above the horizontal median 1.1%, max 15.0%; with twilight texels median
+// 2.1%, p95 18%, max 46%
 // (worst at 31 km, mu_s -0.098, 440 nm, the sun below the point's horizon); night 4.8e-5. With the
 // altitude linear: 2.3% / 12.9%; 4.1% / 24% / 113% (34 km, mu_s -0.16); night 2.6e-6. Bounds:
 // measured x 1.25 (night: the earlier 5.5e-4).

@@ -105,18 +105,17 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
   print("sun zenith 90-102 (target 2 / 6 / 12%)", a);
   print("sun zenith 102-108 (target 5 / 15% median / p95)", b);
   // Measured 2026-12-18 (EGL and OSMesa, both llvmpipe, identical to the printed digits;
-  // docs/atmosphere.md): 90-102 deg median 0.52%, p95 3.61%, max 38.7%; 102-108 deg median 2.67%,
-  // p95 16.8%, max 38.7%. Targets met: both medians and the 90-102 p95; missed: the 90-102 max
-  // (camera 1 km, sun 99-102, the row just below the horizon), the 102-108 p95 (the 440 nm channel
-  // 11-15% low on average at sun 105-108). Bounds: measured x 1.25 (margin for other drivers'
+  // docs/atmosphere.md): 90-102 deg median 0.60%, p95 3.57%, max 38.5%; 102-108 deg median 2.70%,
+  // p95 12.4%, max 38.5%. Targets met: both medians and p95s; missed: the max (camera 1 km, sun
+  // 99-102, the row just below the horizon). Bounds: measured x 1.25 (margin for other drivers'
   // float order and transcendental functions; the two backends here agree exactly).
   constexpr double kMargin = 1.25;
-  EXPECT_LT(a.median, kMargin * 0.0052);
-  EXPECT_LT(a.p95, kMargin * 0.0361);
-  EXPECT_LT(a.max, kMargin * 0.387);
-  EXPECT_LT(b.median, kMargin * 0.0267);
-  EXPECT_LT(b.p95, kMargin * 0.168);
-  EXPECT_LT(b.max, kMargin * 0.387);
+  EXPECT_LT(a.median, kMargin * 0.0060);
+  EXPECT_LT(a.p95, kMargin * 0.0357);
+  EXPECT_LT(a.max, kMargin * 0.385);
+  EXPECT_LT(b.median, kMargin * 0.0270);
+  EXPECT_LT(b.p95, kMargin * 0.124);
+  EXPECT_LT(b.max, kMargin * 0.385);
 }
 
 TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
@@ -150,7 +149,7 @@ TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
   }
   const Stats st = summarize(all);
   print("lit limb, all cases (target max 5%)", st);
-  // Measured 2026-12-18 (EGL llvmpipe; docs/atmosphere.md): lit limb median 0.17%, p95 1.1%,
+  // Measured 2026-12-18 (EGL llvmpipe; docs/atmosphere.md): lit limb median 0.18%, p95 1.1%,
   // max 6.9% (36000 km, at the planet's edge; the target 5% is not met). Bound: measured x 1.25
   // (driver and float-order differences; OSMesa measured the same digits).
   constexpr double kMargin = 1.25;

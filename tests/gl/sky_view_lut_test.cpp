@@ -42,7 +42,7 @@ struct Thresholds {
 // 325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0. At this size the
 // multiple-scattering LUT has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at the ground), and
 // the sun at mu_s 0.17 of the 1 km / 80 deg case falls in its widest gap; at the default size (16
-// day texels, 32 rows) SkyAccuracyTest's day sky is 0.13 / 0.50 / 2.0%. Bounds: measured x 1.25.
+// day texels, 32 rows) SkyAccuracyTest's day sky is 0.14 / 0.51 / 2.0%. Bounds: measured x 1.25.
 constexpr Thresholds kTestQuality[3] = {{0.0059, 0.020, 0.025, 1e-4}, {0.043, 0.111, 0.130, 1e-4}, {0.131, 0.413, 0.468, 1e-4}};
 // Default quality (192x108, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, not in
 // ctest), measured before the twilight LUTs and the sqrt altitude axis: 0.35%, 1.6%, 2.4%; 0.69%,

@@ -127,8 +127,8 @@ struct Gate {
   double lum_median, lum_p95, lum_max, de_median, de_p95, de_max;
 };
 constexpr double kMargin = 1.25;
-constexpr Gate kEngineMeasured = {0.00050, 0.0050, 0.0340, 0.25, 1.96, 4.70};  // 2026-12-18
-constexpr Gate kFixedMeasured = {0.00827, 0.0170, 0.0673, 1.184, 4.328, 10.23};
+constexpr Gate kEngineMeasured = {0.00050, 0.0051, 0.0340, 0.25, 1.96, 4.70};  // 2026-12-18
+constexpr Gate kFixedMeasured = {0.00827, 0.0170, 0.0673, 1.18, 4.31, 10.21};
 
 void expectWithin(const ConversionError& e, const Gate& g) {
   EXPECT_LE(e.luminance.median, kMargin * g.lum_median);

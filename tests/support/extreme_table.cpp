@@ -47,7 +47,8 @@ void scaleThickness(nlohmann::json& j, double s) {
 }
 
 // Gates: the relative error measured on 2026-12-18 with the multiple-scattering and irradiance
-// LUTs' sqrt altitude axis and the orders reference's geometric ground-irradiance interpolation
+// LUTs' sqrt altitude axis, 4 explicit orders and the orders reference's geometric
+// ground-irradiance interpolation
 // (`sky-bench --extremes`, docs/atmosphere.md), llvmpipe, EGL and OSMesa measured the same,
 // times 1.25.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
@@ -63,25 +64,25 @@ const std::vector<ExtremeTableCase>& extremeTable() {
       "the orders reference refuses it: the lobe of |g| = 0.9999 (~1e-4 rad) is narrower than its direction grid "
       "integrates (sky-ref says so); finite only";
   static const std::vector<ExtremeTableCase> table = {
-      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.0018, 0.00884, 0.021)},
-      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.00247, 0.0148, 0.0768)},
-      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.019, 0.0401, 0.131)},
-      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.0155, 0.132, 0.298)},
-      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.0021, 0.00525, 0.0201)},
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.00173, 0.0091, 0.0252)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.00296, 0.0133, 0.0763)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.0215, 0.0416, 0.127)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.0101, 0.104, 0.289)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00211, 0.00549, 0.0201)},
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
-      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000812, 0.00573, 0.0112)},
-      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.00218, 0.00354, 0.0136)},
-      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.0018, 0.00246, 0.00439)},
-      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00224, 0.00328, 0.00796)},
-      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.00225, 0.00294, 0.0218)},
-      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.0137, 0.0168, 0.019)},
-      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.0285, 0.0913, 0.202)},
-      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.0135, 0.0168, 0.0189)},
-      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.00582, 0.00582, 0.0065)},
-      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.0374, 0.0374, 0.0508)},
-      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.00905, 0.151, 0.236)},
-      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00414, 0.0425, 0.0657)},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.000846, 0.00634, 0.0116)},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000823, 0.00583, 0.0112)},
+      {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.00223, 0.00366, 0.0137)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.00189, 0.00255, 0.00446)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00228, 0.00334, 0.00801)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.00228, 0.00299, 0.0217)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.0141, 0.0171, 0.0192)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.0261, 0.088, 0.201)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.0138, 0.0171, 0.0191)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.00597, 0.00597, 0.00658)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.0345, 0.0345, 0.0499)},
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.0126, 0.156, 0.253)},
+      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00113, 0.0459, 0.0685)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.000861, 0.00642, 0.0116)},
       {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,

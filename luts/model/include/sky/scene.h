@@ -54,8 +54,11 @@ struct AtmosphereQuality {
   // and azimuth samples (x 16 Gauss-Legendre cosines split at the horizon).
   int multiple_scattering_steps = 24;                         // [1, 256]
   int multiple_scattering_sqrt_directions = 6;                // [2, 64]
-  int multiple_scattering_orders = 3;                         // directional: explicit orders [1, 16]
-  int multiple_scattering_higher_steps = 16;                  // directional, orders >= 2 [1, 256]
+  // Directional: 4 explicit orders at 12 steps cost what 3 at 16 did (the LUT rebuild 1209 against
+  // 1213 ms) and cut the deep twilight's 440 nm deficit (sun 105-108: -12% -> -9%), where the
+  // geometric tail's one atmosphere-wide ratio undershoots the orders in the planet's shadow.
+  int multiple_scattering_orders = 4;                         // directional: explicit orders [1, 16]
+  int multiple_scattering_higher_steps = 12;                  // directional, orders >= 2 [1, 256]
   int multiple_scattering_higher_sqrt_directions = 4;         // directional, orders >= 2: azimuths [2, 64]
   int irradiance_width = 64, irradiance_height = 16;          // [4, 1024]
   int irradiance_steps = 32;                                  // [1, 256]
