@@ -48,9 +48,8 @@ void scaleThickness(nlohmann::json& j, double s) {
 
 // Gates: the relative error measured on 2026-12-18 with the multiple-scattering and irradiance
 // LUTs' sqrt altitude axis, 4 explicit orders and the orders reference's geometric
-// ground-irradiance interpolation
-// (`sky-bench --extremes`, docs/atmosphere.md), llvmpipe, EGL and OSMesa measured the same,
-// times 1.25.
+// ground-irradiance interpolation (`sky-bench --extremes`, docs/atmosphere.md), llvmpipe, EGL and
+// OSMesa measured the same, times 1.25.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
 
 }  // namespace
