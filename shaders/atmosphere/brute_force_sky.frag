@@ -66,15 +66,13 @@ void main() {
 
   // A camera above the atmosphere starts the march where the ray enters it.
   if (h0 > H_top) {
-    float t_in, t_out;
-    if (!enterAtmosphereFromAbove(r0, mu, h0 - H_top, atmosphere.top_radius, t_in, t_out)) {
+    float t_in;
+    if (!enterAtmosphereFromAbove(vec3(0.0, 0.0, 1.0), r0, d, atmosphere.top_radius, o, mu, t_in)) {
       out_radiance = vec4(0.0, 0.0, 0.0, 1.0);
       return;
     }
-    o += t_in * d;
     r0 = atmosphere.top_radius;
     h0 = H_top;
-    mu = dot(o, d) / r0;
   }
 
   const float t_ground = distanceToGround(r0, mu, h0, R);

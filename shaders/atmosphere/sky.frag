@@ -154,14 +154,10 @@ void main() {
   bool in_atmosphere = true;
   float t_entry = 0.0;
   if (h0 > H_top) {
-    float t_in, t_out;
-    if (!enterAtmosphereFromAbove(r0, mu, h0 - H_top, Rt, t_in, t_out)) in_atmosphere = false;
+    if (!enterAtmosphereFromAbove(vec3(0.0, 0.0, 1.0), r0, d, Rt, o, mu, t_entry)) in_atmosphere = false;
     else {
-      t_entry = t_in;
-      o += t_in * d;
       r0 = Rt;
       h0 = H_top;
-      mu = dot(o, d) / r0;
     }
   }
 

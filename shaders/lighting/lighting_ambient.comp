@@ -65,12 +65,10 @@ vec3 radianceAlong(vec3 d) {
   float mu = dot(o, d) / r0;
   const vec3 s = view.sun_direction.xyz;
   if (h0 > Rt - R) {
-    float t_in, t_out;
-    if (!enterAtmosphereFromAbove(r0, mu, h0 - (Rt - R), Rt, t_in, t_out)) return vec3(0.0);
-    o += t_in * d;
+    float t_in;
+    if (!enterAtmosphereFromAbove(o / r0, r0, d, Rt, o, mu, t_in)) return vec3(0.0);
     r0 = Rt;
     h0 = Rt - R;
-    mu = dot(o, d) / r0;
   }
   bool hits_ground;
   const float D = viewRayLength(r0, h0, mu, hits_ground);

@@ -6,7 +6,7 @@
 // relative error per pixel and channel where the reference exceeds 1e-4 of the view's brightest
 // value (below, deep in the planet's shadow, the radiance is ~0 and its relative error
 // meaningless), pooled per band of sun zenith (90-102 and 102-108 deg, the two targets)
-// and over the limb cases.
+// and over the lit limb cases from 36000 km and from 100 km apart.
 //
 // Gates: the measured errors (docs/atmosphere.md, "Twilight and the limb") times the margin
 // stated next to each bound; where they miss the targets (median / p95 / max <= 2 / 6 /
@@ -123,7 +123,7 @@ TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
   const std::vector<ReferenceQuery> queries = limbQueries(atm.bottom_radius_m);
   const auto ref = referenceRadiance(atm, queries, "sky-limb-earth");
   Renderer renderer(glContext());
-  std::vector<double> all;
+  std::vector<double> orbit, near;  // the lit limb from 36000 km and from 100 km
   size_t qi = 0;
   for (const LimbCase& c : kLimbCases) {
     Scene s;
@@ -145,15 +145,21 @@ TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
     std::snprintf(what, sizeof what, "camera %8.0f km, sun %4.0f, heading %3.0f%s", c.altitude_m / 1e3,
                   c.sun_zenith_deg, c.heading_deg, c.night ? " (night limb)" : "");
     print(what, summarize(rel));
-    if (!c.night) all.insert(all.end(), rel.begin(), rel.end());
+    std::vector<double>& pool = c.altitude_m > 1e6 ? orbit : near;
+    if (!c.night) pool.insert(pool.end(), rel.begin(), rel.end());
   }
-  const Stats st = summarize(all);
-  print("lit limb, all cases (target max 5%)", st);
-  // Measured 2026-12-18 (EGL llvmpipe; docs/atmosphere.md): lit limb median 0.18%, p95 1.1%,
-  // max 6.9% (36000 km, at the planet's edge; the target 5% is not met). Bound: measured x 1.25
-  // (driver and float-order differences; OSMesa measured the same digits).
+  const Stats o = summarize(orbit), n = summarize(near);
+  print("lit limb from 36000 km (target max 5%)", o);
+  print("from 100 km (target max 5%)", n);
+  // Measured 2026-12-24 (EGL and OSMesa, both llvmpipe, identical digits; docs/atmosphere.md):
+  // from 36000 km median 0.28%, p95 1.07%, max 1.87% (the target 5% is met; it was 6.9% at the
+  // planet's edge before the entry point came from the impact parameter, ray_sphere.glsl); from
+  // 100 km median 0.12%, p95 1.16%, max 6.37% (sun 95, the lowest rows towards the sun, 680 nm;
+  // the target is not met).
+  // Bounds: measured x 1.25 (driver and float-order differences).
   constexpr double kMargin = 1.25;
-  EXPECT_LT(st.max, kMargin * 0.0690);
+  EXPECT_LT(o.max, kMargin * 0.0187);
+  EXPECT_LT(n.max, kMargin * 0.0637);
 }
 
 }  // namespace
