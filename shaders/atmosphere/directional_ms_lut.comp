@@ -86,7 +86,7 @@ void main() {
     const MarchPieces pieces = shadowPieces(o, h, d, s, D, params.ray_steps);
     for (int k = 0; k < params.ray_steps; ++k) {
       float t, dt;
-      pieceStep(pieces, k, false, t, dt);
+      pieceStep(pieces, k, false, false, t, dt);
       const vec3 p = o + t * d;
       const float r = length(p);
       const float hp = r - Rg;

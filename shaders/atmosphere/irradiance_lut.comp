@@ -45,7 +45,7 @@ void main() {
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), mu);
     bool hits_ground;
     const float D = viewRayLength(Rg + h, h, mu, hits_ground);
-    sum += (4.0 * u * u * u) * marchScattering(o, h, d, s, D, params.ray_steps).radiance;
+    sum += (4.0 * u * u * u) * marchScattering(o, h, d, s, D, params.ray_steps, false).radiance;
   }
   const vec3 E = sum * PI / float(n * n);
   // Stored as ln E (floored at 1e-35): filtered bilinearly, E is interpolated geometrically,

@@ -75,7 +75,11 @@ void marchSegment(vec3 o, float h0, vec3 d, vec3 s, float t0, float t1, int step
 // near the ground passes through the densest air; where the ray crosses the edge of the planet's
 // shadow, in pieces (planet_shadow.glsl) each dense at its start; each step integrated with the
 // energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t, the source at its interval's centre.
-MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
+// dense_at_end: each piece dense at its end instead, for a ray that enters from above the
+// atmosphere and ends on the ground: its densest air is there, and steps dense at the top left the
+// last 32nd-step 2 D / N long (56 km of a 900 km ray from 100 km towards the twilight ground:
+// -6.4% at 680 nm with 32 steps, docs/atmosphere.md).
+MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps, bool dense_at_end) {
   const float r0 = length(o);
   const float mu = dot(o, d) / r0;
   MarchResult m;
@@ -84,7 +88,7 @@ MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps
   const MarchPieces pieces = shadowPieces(o, h0, d, s, D, steps);
   for (int i = 0; i < steps; ++i) {
     float t, dt;
-    pieceStep(pieces, i, true, t, dt);
+    pieceStep(pieces, i, true, dense_at_end, t, dt);
     vec3 sigma_t;
     const vec3 source = scatteringSourceAt(o, r0, h0, mu, d, s, t, sigma_t);
     m.radiance += m.transmittance * source * energyConservingStep(sigma_t, dt);

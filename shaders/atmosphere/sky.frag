@@ -175,7 +175,7 @@ void main() {
       D = max(t_surface - t_entry, 0.0);
       hits_ground = false;
     }
-    const MarchResult m = marchScattering(o, h0, d, s, D, params.march_steps);
+    const MarchResult m = marchScattering(o, h0, d, s, D, params.march_steps, t_entry > 0.0 && hits_ground);
     radiance = m.radiance;
     transmittance = m.transmittance;
 #else

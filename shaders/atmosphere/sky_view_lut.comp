@@ -51,7 +51,7 @@ void main() {
     D = ground_half ? sqrt(max(h0 * (r0 + Rg), 0.0))  // to the tangent point
                     : distanceToTopFromInside(r0, mu, h0 - (atmosphere.top_radius - Rg), atmosphere.top_radius);
   }
-  const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, params.ray_steps);
+  const MarchResult m = marchScattering(vec3(0.0, 0.0, r0), h0, d, s, D, params.ray_steps, false);
   vec3 radiance = m.radiance;
   if (hits_ground) {
     // L_ground = rho / pi (E_sun T_sun(mu_g) max(mu_g, 0) + E_sky(0, mu_g)), mu_g the sun's

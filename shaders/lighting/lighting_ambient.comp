@@ -64,7 +64,8 @@ vec3 radianceAlong(vec3 d) {
   float r0 = length(o);
   float mu = dot(o, d) / r0;
   const vec3 s = view.sun_direction.xyz;
-  if (h0 > Rt - R) {
+  const bool from_above = h0 > Rt - R;
+  if (from_above) {
     float t_in;
     if (!enterAtmosphereFromAbove(o / r0, r0, d, Rt, o, mu, t_in)) return vec3(0.0);
     r0 = Rt;
@@ -72,7 +73,7 @@ vec3 radianceAlong(vec3 d) {
   }
   bool hits_ground;
   const float D = viewRayLength(r0, h0, mu, hits_ground);
-  const MarchResult m = marchScattering(o, h0, d, s, D, params.march_steps);
+  const MarchResult m = marchScattering(o, h0, d, s, D, params.march_steps, from_above && hits_ground);
   vec3 L = m.radiance;
   if (hits_ground) L += m.transmittance * groundRadiance(o + D * d, s);
   return L;

@@ -152,14 +152,14 @@ TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
   print("lit limb from 36000 km (target max 5%)", o);
   print("from 100 km (target max 5%)", n);
   // Measured 2026-12-24 (EGL and OSMesa, both llvmpipe, identical digits; docs/atmosphere.md):
-  // from 36000 km median 0.28%, p95 1.07%, max 1.87% (the target 5% is met; it was 6.9% at the
-  // planet's edge before the entry point came from the impact parameter, ray_sphere.glsl); from
-  // 100 km median 0.12%, p95 1.16%, max 6.37% (sun 95, the lowest rows towards the sun, 680 nm;
-  // the target is not met).
-  // Bounds: measured x 1.25 (driver and float-order differences).
+  // from 36000 km median 0.19%, p95 0.46%, max 1.87%; from 100 km median 0.12%, p95 0.61%, max
+  // 1.23%: the target (max 5%) is met by both. Before, 6.9% from 36000 km at the planet's edge
+  // (the float entry point, now from the impact parameter, ray_sphere.glsl) and 6.37% from 100 km
+  // towards the twilight ground (march steps dense at the top, now at the ground end,
+  // scattering_march.glsl). Bounds: measured x 1.25 (driver and float-order differences).
   constexpr double kMargin = 1.25;
   EXPECT_LT(o.max, kMargin * 0.0187);
-  EXPECT_LT(n.max, kMargin * 0.0637);
+  EXPECT_LT(n.max, kMargin * 0.0123);
 }
 
 }  // namespace

@@ -49,7 +49,9 @@ void scaleThickness(nlohmann::json& j, double s) {
 // Gates: the relative error measured on 2026-12-18 with the multiple-scattering and irradiance
 // LUTs' sqrt altitude axis, 4 explicit orders and the orders reference's geometric
 // ground-irradiance interpolation (`sky-bench --extremes`, docs/atmosphere.md), llvmpipe, EGL and
-// OSMesa measured the same, times 1.25.
+// OSMesa measured the same, times 1.25. The three cameras above the atmosphere (100 km, 400 km,
+// 36000 km) were measured again on 2026-12-24, with the entry point from the impact parameter
+// (ray_sphere.glsl) and the per-pixel march dense at the ground end (scattering_march.glsl).
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
 
 }  // namespace
@@ -71,9 +73,9 @@ const std::vector<ExtremeTableCase>& extremeTable() {
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
       {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000823, 0.00583, 0.0112)},
       {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.00223, 0.00366, 0.0137)},
-      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.00189, 0.00255, 0.00446)},
-      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00228, 0.00334, 0.00801)},
-      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.00228, 0.00299, 0.0217)},
+      {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.000715, 0.00146, 0.00228)},
+      {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00127, 0.00197, 0.00217)},
+      {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.00116, 0.00231, 0.00625)},
       {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.0141, 0.0171, 0.0192)},
       {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.0261, 0.088, 0.201)},
       {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.0138, 0.0171, 0.0191)},
