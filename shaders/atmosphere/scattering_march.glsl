@@ -77,8 +77,8 @@ void marchSegment(vec3 o, float h0, vec3 d, vec3 s, float t0, float t1, int step
 // energy-conserving form T (1 - exp(-sigma_t dt)) / sigma_t, the source at its interval's centre.
 // dense_at_end: each piece dense at its end instead, for a ray that enters from above the
 // atmosphere and ends on the ground: its densest air is there, and steps dense at the top left the
-// last 32nd-step 2 D / N long (56 km of a 900 km ray from 100 km towards the twilight ground:
-// -6.4% at 680 nm with 32 steps, docs/atmosphere.md).
+// last step 2 D / N long (30 km of a 480 km ray from 100 km towards the twilight ground: -6.4%
+// at 680 nm with 32 steps, docs/atmosphere.md).
 MarchResult marchScattering(vec3 o, float h0, vec3 d, vec3 s, float D, int steps, bool dense_at_end) {
   const float r0 = length(o);
   const float mu = dot(o, d) / r0;
