@@ -24,7 +24,8 @@ float distanceToGround(float r, float mu, float h, float R_ground) {
 }
 
 // Where the ray from a camera above the atmosphere (planet-centred radius r > R_top, unit local
-// vertical n, unit direction d, mu = n . d) enters the top sphere; false (and the camera's own point) if it misses it.
+// vertical n, unit direction d, mu = n . d) enters the top sphere; false (entry = the camera's own
+// point) if it misses it.
 // Formed from the impact parameter b = r sin(theta), with sin^2(theta) = |v|^2 and v = d - mu n
 // (d's part across the vertical), not from the discriminant r^2 mu^2 - (r^2 - R_top^2): from
 // 36000 km that difference of two ~1.8e15 m^2 terms keeps ~1e-4 of the ~7.7e11 m^2 of a limb ray,
