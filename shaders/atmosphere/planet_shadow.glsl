@@ -59,20 +59,18 @@ MarchPieces shadowPieces(vec3 o, float h0, vec3 d, vec3 s, float D, int steps) {
 // Step k (0 <= k < total steps) of the pieces, in increasing t: the centre t of its interval and
 // its width dt. quadratic: within a piece of n steps over [e0, e1], L = e1 - e0, the intervals
 // [e0 + L (j/n)^2, e0 + L ((j+1)/n)^2] (dense at the piece's start: the camera, or the shadow's
-// edge), or with dense_at_end their mirror image [e1 - L (m/n)^2, e1 - L ((m-1)/n)^2], m = n - j
-// (a ray from above the atmosphere down to the ground, whose densest air is at its end); else
-// uniform.
+// edge), or with dense_at_end their mirror image about the piece's centre (a ray from above the
+// atmosphere down to the ground, whose densest air is at its end); else uniform.
 void pieceStep(MarchPieces p, int k, bool quadratic, bool dense_at_end, out float t, out float dt) {
   const int i = k < p.count[0] ? 0 : k < p.count[0] + p.count[1] ? 1 : 2;
   const int j = i == 0 ? k : i == 1 ? k - p.count[0] : k - p.count[0] - p.count[1];
   const float n = float(p.count[i]), e0 = p.edge[i], L = p.edge[i + 1] - p.edge[i];
-  if (quadratic && dense_at_end) {
-    const float m = n - float(j);
-    t = p.edge[i + 1] - L * (m * m - m + 0.5) / (n * n);
-    dt = L * (2.0 * m - 1.0) / (n * n);
-  } else if (quadratic) {
-    t = e0 + L * (float(j) * float(j) + float(j) + 0.5) / (n * n);
-    dt = L * (2.0 * float(j) + 1.0) / (n * n);
+  if (quadratic) {
+    // Dense at the end: the start's interval q = n - 1 - j, measured back from e1.
+    const float q = dense_at_end ? n - 1.0 - float(j) : float(j);
+    const float u = L * (q * q + q + 0.5) / (n * n);
+    t = dense_at_end ? p.edge[i + 1] - u : e0 + u;
+    dt = L * (2.0 * q + 1.0) / (n * n);
   } else {
     t = e0 + L * (float(j) + 0.5) / n;
     dt = L / n;
