@@ -145,9 +145,20 @@ struct Renderer::Impl {
     atmosphere = std::move(a);
     atmosphere_block = block;
     atmosphere_top_altitude_m = top;
-    blocks.set(atmosphere_block);
+    blocks.set(frameAtmosphereBlock());
     ++atmosphere_version;
     ++content_version;
+  }
+
+  // The atmosphere block as the passes read it: without the Mie table where the quality or the
+  // model leaves it out (multiple_scattering_lut.cpp then bakes none).
+  contract::AtmosphereBlock frameAtmosphereBlock() const {
+    contract::AtmosphereBlock b = atmosphere_block;
+    if (!content.sky.quality.multiple_scattering_mie_table ||
+        content.sky.multiple_scattering != MultipleScatteringModel::Directional) {
+      b.mie_table_component = -1;
+    }
+    return b;
   }
 
   PlanContext planContext(const FrameView& v) const {
@@ -216,6 +227,7 @@ struct Renderer::Impl {
     glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
     glBindTextureUnit(contract::UNIT_SUN_TRANSMITTANCE, luts.sun_transmittance.id());
     glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING, luts.multiple_scattering.total.id());
+    glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING_MIE, luts.multiple_scattering.mie_total.id());
     glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
     glBindTextureUnit(contract::UNIT_SKY_VIEW, luts.sky_view.id());
     glBindTextureUnit(contract::UNIT_AERIAL_PERSPECTIVE, luts.aerial_perspective.inscatter.id());
@@ -248,9 +260,11 @@ struct Renderer::Impl {
     view = fv;
     prepareTarget(v);
     blocks.set(view.block);
+    const contract::AtmosphereBlock frame_atmosphere = frameAtmosphereBlock();
+    blocks.set(frame_atmosphere);
     if (content.clouds.enabled) blocks.set(makeCloudBlock(content.clouds, view));
     blocks.bindAll();
-    PassContext ctx{shaders, blocks, targets, content, view, target, luts, clouds, empty_vao.id(), plan_version};
+    PassContext ctx{shaders, blocks, targets, content, view, target, luts, clouds, frame_atmosphere, empty_vao.id(), plan_version};
     times.clear();
     timers.beginFrame(plan.passes.size());
     bool atmosphere_built = false;
@@ -517,6 +531,7 @@ std::vector<std::string> allocatedTextures(const Renderer& r) {
   const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
                                                             {"sun_transmittance_lut", &m.luts.sun_transmittance},
                                                             {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
+                                                            {"multiple_scattering_mie_lut", &m.luts.multiple_scattering.mie_total},
                                                             {"irradiance_lut", &m.luts.irradiance},
                                                             {"sky_view_lut", &m.luts.sky_view}};
   for (const auto& [name, lut] : luts) {
@@ -541,6 +556,7 @@ unsigned lutTexture(const Renderer& r, const std::string& name) {
   const std::pair<const char*, const LutTexture*> luts[] = {{"transmittance_lut", &m.luts.transmittance},
                                                             {"sun_transmittance_lut", &m.luts.sun_transmittance},
                                                             {"multiple_scattering_lut", &m.luts.multiple_scattering.total},
+                                                            {"multiple_scattering_mie_lut", &m.luts.multiple_scattering.mie_total},
                                                             {"irradiance_lut", &m.luts.irradiance},
                                                             {"sky_view_lut", &m.luts.sky_view}};
   for (const auto& [n, lut] : luts) {

@@ -11,7 +11,11 @@
 //          (sh_source.glsl);
 // each L_n projected on the SH (c_k = int L_n Y_k dw) into `order_out`, and added to `total`.
 // directional_ms_tail.comp then adds the orders above the last explicit one as a geometric tail.
-// A viewer's multiple-scattering source is J_{>=2}(d) = Funk-Hecke of `total`.
+// A viewer's multiple-scattering source is J_{>=2}(d) = Funk-Hecke of `total`, except for the Mie
+// table's component (atmosphere.mie_table_component, when params.mie_modes > 0): its source is
+// tabulated per texel as ln J_M over view directions (ms_directions.glsl), from the same marched
+// field per azimuthal Fourier mode, for the viewer (`mie_total`) and for the next order's source
+// (`mie_order`), since degree-3 SH cannot carry its phase through the planet's shadow.
 #include "../common/constants.glsl"
 #include "../common/gauss_legendre.glsl"
 #include "../contract/bindings.glsl"
@@ -24,15 +28,19 @@
 #include "sh_source.glsl"
 #include "transmittance_lookup.glsl"
 #include "planet_shadow.glsl"
+#include "ms_directions.glsl"
 
-
-// Gauss-Legendre panels per side of the horizon in cos(theta): order 1 (whose field in the
-// planet's shadow is concentrated in a narrow band at the horizon) gets two, higher orders one.
-const int COSINE_PANELS = 2, HIGHER_PANELS = 1;
 layout(local_size_x = GROUP_SIZE_2D, local_size_y = GROUP_SIZE_2D) in;
 layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
 layout(binding = IMAGE_OUT_1, rgba32f) uniform writeonly image2DArray order_out;
 layout(binding = UNIT_PREVIOUS_ORDER) uniform sampler2DArray previous_order;
+// The Mie table (params.mie_modes > 0): its running total and this order's J_M (both ln J_M),
+// the previous order's (the component's source for this order), and the azimuthal kernels of
+// directional_ms_mie_kernel.comp.
+layout(binding = IMAGE_OUT_3, rgba32f) uniform image2DArray mie_total;
+layout(binding = IMAGE_OUT_4, rgba32f) uniform writeonly image2DArray mie_order;
+layout(binding = UNIT_PREVIOUS_MIE_ORDER) uniform sampler2DArray previous_mie_order;
+layout(binding = UNIT_MS_MIE_KERNEL) uniform sampler2DArray mie_kernel;
 #include "../contract/passes/multiple_scattering_lut.glsl"
 
 void main() {
@@ -49,30 +57,29 @@ void main() {
   const vec3 o = vec3(0.0, 0.0, r0);
   const float H_top = Rt - Rg;
 
-  // Directions: cos(theta) by 8 points on each side of the horizon's cosine (the field jumps
-  // there, from sky to ground; below), phi on [0, pi] (the field is even in phi, so the half
-  // circle counts twice). `params.sqrt_directions` is the number of phi samples.
+  // Directions: cos(theta) on Gauss-Legendre panels on each side of the horizon (ms_directions.glsl),
+  // phi on [0, pi] (the field is even in phi, so the half circle counts twice).
+  // `params.sqrt_directions` is the number of phi samples.
   vec3 c[10];
   for (int k = 0; k < 10; ++k) c[k] = vec3(0.0);
-  const float mu_h = -sqrt(max((r0 - Rg) * (r0 + Rg), 0.0)) / r0;
+  const float mu_h = msHorizonCosine(Rg, r0);
   const int n_phi = params.sqrt_directions;
   const int panels = params.order == 1 ? COSINE_PANELS : HIGHER_PANELS;
+  // The Mie table: the cosine series of the field along each node's azimuths, a_m (m < modes),
+  // and per view row mu_o the sums over nodes of w_i a_m K_m(mu_o, mu_i) (ms_directions.glsl,
+  // directional_ms_mie_kernel.comp).
+  const int modes = min(params.mie_modes, n_phi);
+  const int kernel_first = params.order == 1 ? 0 : 16 * COSINE_PANELS;
+  vec3 series[MIE_TABLE_MODES];
+  vec3 mie_modes[MIE_TABLE_COS * MIE_TABLE_MODES];
+  for (int m = 0; m < MIE_TABLE_MODES; ++m) series[m] = vec3(0.0);
+  for (int k = 0; k < MIE_TABLE_COS * MIE_TABLE_MODES; ++k) mie_modes[k] = vec3(0.0);
   for (int i = 0; i < 16 * panels * n_phi; ++i) {
-    const int node = i / n_phi;        // 8 panels per side: below the horizon, then above
-    const int side = node / (8 * panels);
-    const int gl = node % 8, panel = (node / 8) % panels;
-    const float xg = (float(panel) + 0.5 * (1.0 + (gl < 4 ? -GL8_NODE[3 - gl] : GL8_NODE[gl - 4]))) / float(panels) * 2.0 - 1.0;
-    const float wg = (gl < 4 ? GL8_WEIGHT[3 - gl] : GL8_WEIGHT[gl - 4]) / float(panels);
-    // cos(theta) = mu_h -+ span v^2 with v = (1 + x) / 2 by Gauss-Legendre, dense at the horizon:
-    // seen from a point in the planet's shadow, the light comes from the lit atmosphere just
-    // above and below the sunward horizon, a band of a few degrees that plain Gauss-Legendre in
-    // cos(theta) resolved poorly (its order-1 field was 0.3-1.6x off per channel 6-16 deg into
-    // the shadow, independent of the steps and azimuths).
-    const float v = 0.5 * (1.0 + xg);
-    const float span = side == 0 ? 1.0 + mu_h : 1.0 - mu_h;
-    const float cos_t = side == 0 ? mu_h - span * v * v : mu_h + span * v * v;
-    const float phi = PI * (float(i % n_phi) + 0.5) / float(n_phi);
-    const float dir_weight = span * v * wg * 2.0 * PI / float(n_phi);
+    const int node = i / n_phi;
+    const vec2 node_cos = msCosineNode(node, panels, mu_h);
+    const float cos_t = node_cos.x;
+    const float phi = msAzimuthNode(i % n_phi, n_phi);
+    const float dir_weight = node_cos.y * 2.0 * PI / float(n_phi);
     const float sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
     const vec3 d = vec3(sin_t * cos(phi), sin_t * sin(phi), cos_t);
     const float nu = dot(d, s);
@@ -105,7 +112,14 @@ void main() {
         source = single * lookupSunTransmittance(r, mu_sp);
       } else {
         const vec2 uv = multipleScatteringUvFromHMuS(Rg, Rt, hp, mu_sp, lut_size);
-        source = shSource(previous_order, uv, hp, shCoordinates(p, r, mu_sp, d, s));
+        const vec3 coord = shCoordinates(p, r, mu_sp, d, s);
+        const int mie = modes > 0 ? atmosphere.mie_table_component : -1;
+        source = shSource(previous_order, uv, hp, coord, mie);
+        if (mie >= 0) {
+          const MediumComponent c = atmosphere.components[mie];
+          source += componentDensity(c, hp) * c.sigma_s.rgb *
+                    mieTableSource(previous_mie_order, uv, msHorizonCosine(Rg, r), coord);
+        }
       }
       const vec3 step_T = exp(-sigma_t * dt);
       L += T * source * (1.0 - step_T) / max(sigma_t, vec3(1e-30));
@@ -119,6 +133,38 @@ void main() {
       L += T * atmosphere.ground_albedo.rgb / PI * E;
     }
     for (int k = 0; k < 10; ++k) c[k] += dir_weight * L * shBasis(k, d.z, d.x, sin_t * sin_t);
+    if (modes > 0) {
+      // a_m = (1 or 2) / n_phi sum_j L(phi_j) cos(m phi_j), the mirrored half included.
+      for (int m = 0; m < modes; ++m) series[m] += L * (cos(float(m) * phi) * (m == 0 ? 1.0 : 2.0) / float(n_phi));
+      if (i % n_phi == n_phi - 1) {
+        for (int o = 0; o < MIE_TABLE_COS; ++o) {
+          for (int m4 = 0; 4 * m4 < modes; ++m4) {
+            const vec4 k = node_cos.y * texelFetch(mie_kernel, ivec3(kernel_first + node, o, texel.y * (MIE_TABLE_MODES / 4) + m4), 0);
+            for (int q = 0; q < 4; ++q) {
+              if (4 * m4 + q < modes) mie_modes[o * MIE_TABLE_MODES + 4 * m4 + q] += k[q] * series[4 * m4 + q];
+            }
+          }
+        }
+        for (int m = 0; m < MIE_TABLE_MODES; ++m) series[m] = vec3(0.0);
+      }
+    }
+  }
+  if (modes > 0) {
+    // J_M(mu_o, phi_o) = sum_m (sum_i w_i a_m K_m) cos(m phi_o); the total stored as ln J_M (as
+    // sh_encoding.glsl stores c_0: interpolated geometrically across texels).
+    for (int o = 0; o < MIE_TABLE_COS; ++o) {
+      for (int j = 0; j < MIE_TABLE_PHI; ++j) {
+        const float phi_o = mieTableAzimuth(j);
+        vec3 J = vec3(0.0);
+        for (int m = 0; m < modes; ++m) J += mie_modes[o * MIE_TABLE_MODES + m] * cos(float(m) * phi_o);
+        // The cosine series of a narrow glow rings below zero away from it.
+        J = max(J, vec3(0.0));
+        const ivec3 at = ivec3(texel, o * MIE_TABLE_PHI + j);
+        const vec3 before = params.order == 1 ? vec3(0.0) : shDecodeC0(imageLoad(mie_total, at).rgb);
+        imageStore(mie_total, at, vec4(shEncodeC0(before + J), 1.0));
+        imageStore(mie_order, at, vec4(shEncodeC0(J), 1.0));
+      }
+    }
   }
 
   // Both images are stored as sh_encoding.glsl says: ln c_0, then c_k / c_0.

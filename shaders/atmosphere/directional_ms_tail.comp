@@ -8,13 +8,18 @@
 // property; a per-texel ratio is not: in the Earth's shadow each order spreads further in, so
 // c^N / c^{N-1} there approaches 1 and overestimated the twilight sky several-fold (measured).
 // One workgroup: a shared-memory reduction, then every invocation updates its share of texels.
-// All three images are stored as sh_encoding.glsl says (ln c_0, then c_k / c_0).
+// All three images are stored as sh_encoding.glsl says (ln c_0, then c_k / c_0). The Mie table
+// (params.mie_modes > 0) gets the same tail: ln J_M += J^N_M q / (1 - q).
 #include "../contract/bindings.glsl"
 #include "sh_encoding.glsl"
+#include "../contract/lut_shapes.glsl"
+#include "../contract/passes/multiple_scattering_lut.glsl"
 layout(local_size_x = 256) in;
 layout(binding = IMAGE_OUT_0, rgba32f) uniform image2DArray total;
 layout(binding = IMAGE_OUT_1, rgba32f) uniform readonly image2DArray last_order;      // c^N
 layout(binding = IMAGE_IN_2, rgba32f) uniform readonly image2DArray previous_order;  // c^{N-1}
+layout(binding = IMAGE_OUT_3, rgba32f) uniform image2DArray mie_total;                // ln J_M
+layout(binding = IMAGE_OUT_4, rgba32f) uniform readonly image2DArray mie_order;       // ln J^N_M
 
 const float MAX_RATIO = 0.95;
 shared vec3 sum_last[256];
@@ -52,5 +57,12 @@ void main() {
       imageStore(total, ivec3(t, k), vec4(shEncodeRatio(tk + ck * tail, t0_new), 1.0));
     }
     imageStore(total, ivec3(t, 0), vec4(shEncodeC0(t0_new), 1.0));
+  }
+  if (params.mie_modes > 0) {
+    for (int i = id; i < count * MIE_TABLE_LAYERS; i += 256) {
+      const ivec3 at = ivec3((i / MIE_TABLE_LAYERS) % size.x, (i / MIE_TABLE_LAYERS) / size.x, i % MIE_TABLE_LAYERS);
+      const vec3 J = shDecodeC0(imageLoad(mie_total, at).rgb) + shDecodeC0(imageLoad(mie_order, at).rgb) * tail;
+      imageStore(mie_total, at, vec4(shEncodeC0(J), 1.0));
+    }
   }
 }

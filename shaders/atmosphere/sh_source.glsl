@@ -20,7 +20,8 @@ vec3 shCoordinates(vec3 p, float r, float mu_s, vec3 d, vec3 s) {
   return vec3(x, a, max(1.0 - x * x, 0.0));
 }
 
-vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
+// `skip`: a component left out (the Mie table's, multiple_scattering_lookup.glsl), or -1.
+vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord, int skip) {
   // sh_encoding.glsl: layer 0 = ln c_0, layer k = c_k / c_0; B_l = c_0 sum_{k in l} (c_k / c_0) Y_k.
   const vec3 c0 = shDecodeC0(textureLod(field, vec3(uv, 0.0), 0.0).rgb);
   vec3 band[4] = vec3[4](vec3(shBasis(0, coord.x, coord.y, coord.z)), vec3(0.0), vec3(0.0), vec3(0.0));
@@ -30,7 +31,7 @@ vec3 shSource(sampler2DArray field, vec2 uv, float h, vec3 coord) {
   for (int l = 0; l < 4; ++l) band[l] *= c0;
   vec3 source = vec3(0.0);
   for (int i = 0; i < MAX_COMPONENTS; ++i) {
-    if (i < atmosphere.component_count) {
+    if (i < atmosphere.component_count && i != skip) {
       const MediumComponent c = atmosphere.components[i];
       const vec4 lam = c.phase_moments;
       source += componentDensity(c, h) * c.sigma_s.rgb *

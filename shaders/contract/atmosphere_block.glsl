@@ -25,5 +25,6 @@ SKY_BLOCK(AtmosphereBlock, BLOCK_ATMOSPHERE)
   SKY_MEMBER(int, component_count)
   SKY_ARRAY(vec4, kink_altitude, 2)   // sorted distinct breakpoints of all layer profiles (m), kink_count used
   SKY_MEMBER(int, kink_count)
+  SKY_MEMBER(int, mie_table_component)  // directional MS: the component whose source is tabulated, -1: none
   SKY_ARRAY(MediumComponent, components, 4)
 SKY_END_BLOCK(AtmosphereBlock, atmosphere)

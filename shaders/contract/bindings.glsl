@@ -39,13 +39,18 @@ const int UNIT_CLOUD_FRESH_DISTANCE = 20;
 const int UNIT_CLOUD_HISTORY_LAYER = 21;
 const int UNIT_CLOUD_HISTORY_AUX = 22;
 const int UNIT_SUN_TRANSMITTANCE = 23;
-const int UNIT_COUNT = 24;
+const int UNIT_MULTIPLE_SCATTERING_MIE = 24;
+const int UNIT_MS_MIE_KERNEL = 25;
+const int UNIT_PREVIOUS_MIE_ORDER = 26;
+const int UNIT_COUNT = 27;
 
 // Image units written (and, for the orders, read) by the compute passes.
 const int IMAGE_OUT_0 = 0;
 const int IMAGE_OUT_1 = 1;
 const int IMAGE_IN_2 = 2;
-const int IMAGE_COUNT = 3;
+const int IMAGE_OUT_3 = 3;
+const int IMAGE_OUT_4 = 4;
+const int IMAGE_COUNT = 5;
 
 // Work-group side of the 2D (and, z = 1 or the side, 3D) compute passes.
 const int GROUP_SIZE_2D = 8;

@@ -49,11 +49,18 @@ void print(const char* what, const Stats& s) {
               100 * s.p95, 100 * s.max);
 }
 
+// Where a view's largest relative error is: its query's direction, the channel, the signed error.
+struct Worst {
+  double rel = -1, signed_rel = 0, view_zenith_deg = 0, view_azimuth_deg = 0;
+  int channel = 0;
+};
+
 // Relative errors of `img` (pixels i < columns of every row) against `ref` from `qi` on, where the
 // reference exceeds 1e-4 of the view's maximum; advances qi past the view. Also checks every
 // value is finite and non-negative.
 std::vector<double> viewErrors(const Image& img, int columns, const std::vector<std::vector<double>>& ref,
-                               size_t& qi, double signed_mean[3]) {
+                               const std::vector<ReferenceQuery>& queries, size_t& qi, double signed_mean[3],
+                               Worst& worst) {
   const size_t n = static_cast<size_t>(img.height) * static_cast<size_t>(columns);
   double ref_max = 0;
   for (size_t k = 0; k < n; ++k)
@@ -69,6 +76,9 @@ std::vector<double> viewErrors(const Image& img, int columns, const std::vector<
         const double want = ref[qi][static_cast<size_t>(c)];
         if (!(want > 1e-4 * ref_max)) continue;
         rel.push_back(std::abs(got - want) / want);
+        if (rel.back() > worst.rel) {
+          worst = {rel.back(), (got - want) / want, queries[qi].view_zenith_deg, queries[qi].view_azimuth_deg, c};
+        }
         sum[c] += (got - want) / want;
         ++count[c];
       }
@@ -76,6 +86,12 @@ std::vector<double> viewErrors(const Image& img, int columns, const std::vector<
   }
   for (int c = 0; c < 3; ++c) signed_mean[c] = count[c] ? sum[c] / count[c] : 0.0;
   return rel;
+}
+
+void printWorst(const Worst& w) {
+  static const char* const kNm[3] = {"680", "550", "440"};
+  std::printf("      its max at view zenith %.1f, azimuth %.1f deg from the sun, %s nm: %+.2f%%\n", w.view_zenith_deg,
+              w.view_azimuth_deg, kNm[w.channel], 100 * w.signed_rel);
 }
 
 TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
@@ -92,11 +108,13 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
       renderer.renderFrame();
       const Image img = renderer.readRadiance();
       double mean[3];
-      const std::vector<double> rel = viewErrors(img, kTwilightW / 2, ref, qi, mean);
+      Worst worst;
+      const std::vector<double> rel = viewErrors(img, kTwilightW / 2, ref, queries, qi, mean, worst);
       char what[96];
       std::snprintf(what, sizeof what, "camera %5.0f m, sun %5.1f (mean %+6.1f %+6.1f %+6.1f%%)", alt, sun, 100 * mean[0],
                     100 * mean[1], 100 * mean[2]);
       print(what, summarize(rel));
+      printWorst(worst);
       if (sun <= 102.0) civil.insert(civil.end(), rel.begin(), rel.end());
       if (sun >= 102.0) deep.insert(deep.end(), rel.begin(), rel.end());
     }
@@ -104,18 +122,21 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
   const Stats a = summarize(civil), b = summarize(deep);
   print("sun zenith 90-102 (target 2 / 6 / 12%)", a);
   print("sun zenith 102-108 (target 5 / 15% median / p95)", b);
-  // Measured 2026-12-18 (EGL and OSMesa, both llvmpipe, identical to the printed digits;
-  // docs/atmosphere.md): 90-102 deg median 0.60%, p95 3.57%, max 38.5%; 102-108 deg median 2.70%,
-  // p95 12.4%, max 38.5%. Targets met: both medians and p95s; missed: the max (camera 1 km, sun
-  // 99-102, the row just below the horizon). Bounds: measured x 1.25 (margin for other drivers'
-  // float order and transcendental functions; the two backends here agree exactly).
+  // Measured 2026-12-25 (EGL and OSMesa, both llvmpipe, identical to the printed digits;
+  // docs/atmosphere.md), the Mie source from the Mie table: 90-102 deg median 0.38%, p95 2.59%,
+  // max 12.05%; 102-108 deg median 2.13%, p95 12.2%, max 32.5%. Targets met: both medians and
+  // p95s; missed: the 90-102 max by 0.05 point (camera 10 km, sun 102, view zenith 92.5 deg
+  // towards the sun, 440 nm: the sky-view LUT's rows there). With the Mie source from the
+  // degree-3 SH the max was 38.5% (camera 1 km, views down through the shadowed air).
+  // Bounds: measured x 1.25 (margin for other drivers' float order and transcendental functions;
+  // the two backends here agree exactly).
   constexpr double kMargin = 1.25;
-  EXPECT_LT(a.median, kMargin * 0.0060);
-  EXPECT_LT(a.p95, kMargin * 0.0357);
-  EXPECT_LT(a.max, kMargin * 0.385);
-  EXPECT_LT(b.median, kMargin * 0.0270);
-  EXPECT_LT(b.p95, kMargin * 0.124);
-  EXPECT_LT(b.max, kMargin * 0.385);
+  EXPECT_LT(a.median, kMargin * 0.0038);
+  EXPECT_LT(a.p95, kMargin * 0.0259);
+  EXPECT_LT(a.max, kMargin * 0.1205);
+  EXPECT_LT(b.median, kMargin * 0.0213);
+  EXPECT_LT(b.p95, kMargin * 0.122);
+  EXPECT_LT(b.max, kMargin * 0.325);
 }
 
 TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
@@ -140,26 +161,28 @@ TEST_F(SkyTwilightTest, LimbFrom36000KmAnd100KmWithinMeasuredBound) {
     renderer.renderFrame();
     const Image img = renderer.readRadiance();
     double mean[3];
-    const std::vector<double> rel = viewErrors(img, kLimbW, ref, qi, mean);
+    Worst worst;
+    const std::vector<double> rel = viewErrors(img, kLimbW, ref, queries, qi, mean, worst);
     char what[96];
     std::snprintf(what, sizeof what, "camera %8.0f km, sun %4.0f, heading %3.0f%s", c.altitude_m / 1e3,
                   c.sun_zenith_deg, c.heading_deg, c.night ? " (night limb)" : "");
     print(what, summarize(rel));
+    printWorst(worst);
     std::vector<double>& pool = c.altitude_m > 1e6 ? orbit : near;
     if (!c.night) pool.insert(pool.end(), rel.begin(), rel.end());
   }
   const Stats o = summarize(orbit), n = summarize(near);
   print("lit limb from 36000 km (target max 5%)", o);
   print("from 100 km (target max 5%)", n);
-  // Measured 2026-12-24 (EGL and OSMesa, both llvmpipe, identical digits; docs/atmosphere.md):
-  // from 36000 km median 0.19%, p95 0.46%, max 1.87%; from 100 km median 0.12%, p95 0.61%, max
-  // 1.23%: the target (max 5%) is met by both. Before, 6.9% from 36000 km at the planet's edge
+  // Measured 2026-12-25 (EGL and OSMesa, both llvmpipe, identical digits; docs/atmosphere.md):
+  // from 36000 km median 0.21%, p95 0.50%, max 1.87%; from 100 km median 0.10%, p95 0.50%, max
+  // 0.91%: the target (max 5%) is met by both. Before, 6.9% from 36000 km at the planet's edge
   // (the float entry point, now from the impact parameter, ray_sphere.glsl) and 6.37% from 100 km
   // towards the twilight ground (march steps dense at the top, now at the ground end,
   // scattering_march.glsl). Bounds: measured x 1.25 (driver and float-order differences).
   constexpr double kMargin = 1.25;
   EXPECT_LT(o.max, kMargin * 0.0187);
-  EXPECT_LT(n.max, kMargin * 0.0123);
+  EXPECT_LT(n.max, kMargin * 0.0091);
 }
 
 }  // namespace

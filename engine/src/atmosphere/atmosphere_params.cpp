@@ -1,6 +1,7 @@
 #include "atmosphere/atmosphere_params.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -28,6 +29,25 @@ int phaseKind(const model::PhaseFunction& p, const std::string& where) {
   }
   throw std::invalid_argument(where + ".phase: the GPU atmosphere supports uniform, rayleigh, hg, "
                               "cornette-shanks and two-lobe-hg");
+}
+
+// The directional model's Mie table takes the scattering component with the most forward-peaked
+// phase, the largest |lambda_1 / lambda_0| > 0 (the mean cosine): a phase that degree-3 SH cannot carry
+// through the planet's shadow (shaders/atmosphere/ms_directions.glsl). Rayleigh and uniform
+// phases (lambda_1 = 0) are exact in SH; an atmosphere without another keeps no table.
+int mieTableComponent(const contract::AtmosphereBlock& g) {
+  int best = -1;
+  float best_g = 0.0f;
+  for (int i = 0; i < g.component_count; ++i) {
+    const contract::MediumComponent& c = g.components[i];
+    const bool scatters = c.sigma_s[0] > 0.0f || c.sigma_s[1] > 0.0f || c.sigma_s[2] > 0.0f;
+    const float mean_cosine = std::fabs(c.phase_moments[1] / c.phase_moments[0]);
+    if (scatters && mean_cosine > best_g) {
+      best = i;
+      best_g = mean_cosine;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -97,6 +117,7 @@ contract::AtmosphereBlock toAtmosphereBlock(const model::Atmosphere& a) {
   if (kinks.size() > 8) throw std::invalid_argument("atmosphere: the GPU path takes at most 8 distinct layer breakpoints");
   g.kink_count = static_cast<int>(kinks.size());
   for (size_t i = 0; i < kinks.size(); ++i) g.kink_altitude[i / 4][i % 4] = static_cast<float>(kinks[i]);
+  g.mie_table_component = mieTableComponent(g);
   return g;
 }
 

@@ -48,6 +48,7 @@ struct alignas(16) mat4 {  // column-major
 
 #include "../../../shaders/contract/bindings.glsl"
 #include "../../../shaders/contract/enums.glsl"
+#include "../../../shaders/contract/lut_shapes.glsl"
 #include "contract/block_files.inc"
 
 #undef SKY_STRUCT

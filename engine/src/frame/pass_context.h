@@ -54,6 +54,7 @@ struct PassContext {
   FrameTarget& frame;
   AtmosphereLuts& luts;
   CloudResources& clouds;
+  const contract::AtmosphereBlock& atmosphere_block;  // as the atmosphere block holds it
   GLuint empty_vao;
   long long plan_version;  // changes whenever the plan is rebuilt
   const PlannedPass* pass = nullptr;

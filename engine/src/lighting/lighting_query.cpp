@@ -79,6 +79,7 @@ SkyAmbient LightingQuery::ambient(const glm::dvec3& world, const Scene& content,
   glBindTextureUnit(contract::UNIT_TRANSMITTANCE, luts.transmittance.id());
   glBindTextureUnit(contract::UNIT_SUN_TRANSMITTANCE, luts.sun_transmittance.id());
   glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING, luts.multiple_scattering.total.id());
+  glBindTextureUnit(contract::UNIT_MULTIPLE_SCATTERING_MIE, luts.multiple_scattering.mie_total.id());
   glBindTextureUnit(contract::UNIT_IRRADIANCE, luts.irradiance.id());
   glBindImageTexture(contract::IMAGE_OUT_0, result_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glUseProgram(program);

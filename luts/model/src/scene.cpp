@@ -80,6 +80,8 @@ const Table<AtmosphereQuality>& atmosphereQualityTable() {
               "directional, orders >= 2: steps per ray"),
       integer("multiple_scattering_higher_sqrt_directions", &Q::multiple_scattering_higher_sqrt_directions, 2, 64,
               "directional, orders >= 2: azimuths"),
+      boolean("multiple_scattering_mie_table", &Q::multiple_scattering_mie_table,
+              "directional: the most forward-peaked component's source from a table of view directions, not SH"),
       integer("irradiance_width", &Q::irradiance_width, 4, 1024, "irradiance LUT texels in mu_s"),
       integer("irradiance_height", &Q::irradiance_height, 4, 1024, "irradiance LUT texels in altitude"),
       integer("irradiance_steps", &Q::irradiance_steps, 1, 256, "irradiance march steps per direction"),
@@ -279,6 +281,7 @@ AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
     q.multiple_scattering_size = 16, q.multiple_scattering_steps = 12, q.multiple_scattering_sqrt_directions = 4;
     q.multiple_scattering_orders = 2, q.multiple_scattering_higher_steps = 8;
     q.multiple_scattering_higher_sqrt_directions = 2;
+    q.multiple_scattering_mie_table = false;
     q.irradiance_width = 32, q.irradiance_height = 8, q.irradiance_steps = 8, q.irradiance_sqrt_directions = 4;
     q.sky_view_width = 96, q.sky_view_height = 54, q.sky_view_steps = 15;
     q.per_pixel_steps = 16;

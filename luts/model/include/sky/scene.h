@@ -60,6 +60,10 @@ struct AtmosphereQuality {
   int multiple_scattering_orders = 4;                         // directional: explicit orders [1, 16]
   int multiple_scattering_higher_steps = 12;                  // directional, orders >= 2 [1, 256]
   int multiple_scattering_higher_sqrt_directions = 4;         // directional, orders >= 2: azimuths [2, 64]
+  // Directional: the most forward-peaked component's source from a table of view directions per
+  // texel (the Mie table, docs/atmosphere.md) instead of degree-3 SH. Off at `low`, where it would
+  // double the multiple-scattering LUT's rebuild (48 -> 87 ms).
+  bool multiple_scattering_mie_table = true;
   int irradiance_width = 64, irradiance_height = 16;          // [4, 1024]
   int irradiance_steps = 32;                                  // [1, 256]
   int irradiance_sqrt_directions = 12;                        // [2, 64]
