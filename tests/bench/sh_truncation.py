@@ -9,8 +9,9 @@ l = 2) but not for Mie, whose moments decay slowly (Cornette-Shanks g 0.8: 1, 0.
 quadrature of directions), and reports the error of the source of orders >= 2 towards given view
 directions, sigma_s,R J_R + sigma_s,M J_M, when the field is cut at degree L, against the same
 integral done by quadrature with the true phase functions; and the error of a direction table
-of the Mie-scattered field (ln J_M on n_cos x n_phi view directions, bilinear), the alternative
-the SH cannot reach.
+of the Mie-scattered field (ln J_M on n_cos x n_phi view directions, bilinear), baked from the
+field on a bake's coarse directions by point quadrature of the phase or per azimuthal Fourier mode
+(the engine's Mie table, shaders/atmosphere/ms_directions.glsl).
 
     python3 tests/bench/sh_truncation.py queries q.csv          # the 64 x 72 directions
     build/luts/sky-ref radiance --queries q.csv --out field.csv  # ~2 min on 2 cores
@@ -163,12 +164,11 @@ def analyse(path):
         fi, fj = i - i0, j - j0
         return (1 - fi) * ((1 - fj) * field[i0, j0] + fj * field[i0, j0 + 1]) + fi * ((1 - fj) * field[i0 + 1, j0] + fj * field[i0 + 1, j0 + 1])
 
-    print("\nDirection table of the Mie-scattered field, max over the views above and view zenith 130 / 160 deg")
-    print("at azimuths 5-175 deg by 10, of |source / quadrature - 1| over the channels:\n")
-    print("| field directions a bake marches (cos x azimuth) | table (cos x azimuth) | median | p95 | max |")
-    print("|---|---|---:|---:|---:|")
     x8, w8 = np.polynomial.legendre.leggauss(8)
-    for panels, n_fphi, n_tcos, n_tphi in ((2, 8, 16, 8), (2, 16, 16, 8), (2, 16, 16, 16), (2, 24, 32, 16)):
+
+    def bake_cosines(panels):
+        """The bake's field cosines (8 Gauss-Legendre points per panel, `panels` per side of the
+        horizon, dense at it: mu_h -+ span v^2) and their weights in d cos."""
         fc, fw = [], []
         for side in (0, 1):
             span = 1 + mu_h if side == 0 else 1 - mu_h
@@ -177,30 +177,25 @@ def analyse(path):
                     v = (pnl + 0.5 * (1 + xg)) / panels
                     fc.append(mu_h - span * v * v if side == 0 else mu_h + span * v * v)
                     fw.append(span * 2 * v * wg / (2 * panels))
-        fphi = np.pi * (np.arange(n_fphi) + 0.5) / n_fphi
-        fdirs, fweights, fvals = [], [], []
-        for c, w in zip(fc, fw):
-            for p in fphi:
-                fdirs.append(unit(c, p))
-                fweights.append(w * 2 * np.pi / n_fphi)
-                fvals.append(field_at(c, p))
-        fdirs, fweights, fvals = np.array(fdirs), np.array(fweights), np.array(fvals)
-        fmirror = fdirs * np.array([1, -1, 1])
+        return np.array(fc), np.array(fw)
 
-        def coarse(d):
-            p = 0.5 * (cornette_shanks(fdirs @ d) + cornette_shanks(fmirror @ d))
-            return np.sum((fweights * p)[:, None] * fvals, 0)
-
+    def table_rows(n_tcos, power):
+        """View cosines per side of the horizon, mu_h -+ span u^power (1: equal steps, the engine's)."""
         u = np.arange(n_tcos // 2) / (n_tcos // 2 - 1)
-        below, above = mu_h - (1 + mu_h) * u[::-1] ** 2, mu_h + (1 - mu_h) * u ** 2
+        return mu_h - (1 + mu_h) * u[::-1] ** power, mu_h + (1 - mu_h) * u ** power
+
+    def table_errors(fill, n_tcos, n_tphi, power):
+        """Tabulates ln J_M = ln fill(mu, phi) on the rows and azimuths, looks it up bilinearly
+        within each half of the horizon, and returns the source errors over the test views."""
+        below, above = table_rows(n_tcos, power)
         tphi = np.linspace(0, np.pi, n_tphi)
-        tables = [np.log(np.array([[coarse(unit(c, p)) for p in tphi] for c in half])) for half in (below, above)]
+        tables = [np.log(np.maximum(np.array([fill(c, tphi) for c in half]), 1e-30)) for half in (below, above)]
 
         def lookup(c, p):
             if c < mu_h:
-                tab, i = tables[0], (1 - math.sqrt(min((mu_h - c) / (1 + mu_h), 1))) * (len(below) - 1)
+                tab, i = tables[0], (1 - min((mu_h - c) / (1 + mu_h), 1) ** (1 / power)) * (len(below) - 1)
             else:
-                tab, i = tables[1], math.sqrt(min((c - mu_h) / (1 - mu_h), 1)) * (len(above) - 1)
+                tab, i = tables[1], min((c - mu_h) / (1 - mu_h), 1) ** (1 / power) * (len(above) - 1)
             j = p / np.pi * (n_tphi - 1)
             i0, j0 = min(int(i), tab.shape[0] - 2), min(int(j), n_tphi - 2)
             fi, fj = i - i0, j - j0
@@ -215,9 +210,60 @@ def analyse(path):
                 got = sigma_r * jr + sigma_m * lookup(c, math.radians(az))
                 errs.append(np.max(np.abs(got / (sigma_r * jr + sigma_m * jm) - 1)))
         errs = np.array(errs)
-        print(f"| {16 * panels} x {n_fphi} | {n_tcos} x {n_tphi} | {100 * np.median(errs):.2f}% | "
-              f"{100 * np.percentile(errs, 95):.2f}% | {100 * errs.max():.2f}% |")
+        return f"{100 * np.median(errs):.2f}% | {100 * np.percentile(errs, 95):.2f}% | {100 * errs.max():.2f}%"
 
+    print("\nDirection table of the Mie-scattered field, max over the views above and view zenith 130 / 160 deg")
+    print("at azimuths 5-175 deg by 10, of |source / quadrature - 1| over the channels; the phase")
+    print("point-sampled at the field's directions, rows u^2:\n")
+    print("| field directions a bake marches (cos x azimuth) | table (cos x azimuth) | median | p95 | max |")
+    print("|---|---|---:|---:|---:|")
+    for panels, n_fphi, n_tcos, n_tphi in ((2, 8, 16, 8), (2, 16, 16, 8), (2, 16, 16, 16), (2, 24, 32, 16)):
+        fc, fw = bake_cosines(panels)
+        fphi = np.pi * (np.arange(n_fphi) + 0.5) / n_fphi
+        fdirs = np.array([unit(c, p) for c in fc for p in fphi])
+        fweights = np.array([w * 2 * np.pi / n_fphi for w in fw for _ in fphi])
+        fvals = np.array([field_at(c, p) for c in fc for p in fphi])
+        fmirror = fdirs * np.array([1, -1, 1])
+
+        def point_sampled(c, tphi):
+            rows = []
+            for p in tphi:
+                d = unit(c, p)
+                ph = 0.5 * (cornette_shanks(fdirs @ d) + cornette_shanks(fmirror @ d))
+                rows.append(np.sum((fweights * ph)[:, None] * fvals, 0))
+            return np.array(rows)
+
+        print(f"| {16 * panels} x {n_fphi} | {n_tcos} x {n_tphi} | {table_errors(point_sampled, n_tcos, n_tphi, 2)} |")
+
+    # The same table baked per azimuthal Fourier mode: the field on the coarse quadrature is
+    # interpolated in azimuth by its cosine series L(mu_i, phi) = sum_m a_m(mu_i) cos(m phi) (m <
+    # n_field_phi), and the azimuth integral of the phase is done exactly per mode,
+    #   J_M(mu_o, phi_o) = sum_i w_i sum_m a_m(mu_i) K_m(mu_o, mu_i) cos(m phi_o),
+    #   K_m(mu_o, mu_i) = int_0^2pi p(mu_o mu_i + s_o s_i cos psi) cos(m psi) dpsi,
+    # so only the cosine axis is point-sampled (what directional_ms_lut.comp does).
+    print("\nThe same, baked per azimuthal Fourier mode (the phase's azimuth integral exact per mode):\n")
+    print("| field directions a bake marches (cos x azimuth) | table (cos x azimuth) | rows | kernel azimuth nodes | median | p95 | max |")
+    print("|---|---|---|---:|---:|---:|---:|")
+    for panels, n_fphi, n_tcos, n_tphi, n_psi, power in (
+            (2, 4, 24, 16, 64, 1), (2, 6, 24, 16, 64, 1), (2, 8, 24, 16, 64, 1), (2, 12, 24, 16, 64, 1),
+            (2, 6, 16, 16, 64, 1), (2, 6, 16, 16, 64, 2), (2, 6, 24, 8, 64, 1), (2, 6, 24, 16, 32, 1),
+            (2, 6, 24, 16, 128, 1), (1, 6, 24, 16, 64, 1)):
+        fc, fw = bake_cosines(panels)
+        fphi = np.pi * (np.arange(n_fphi) + 0.5) / n_fphi
+        modes = np.arange(n_fphi)
+        vals = np.array([[field_at(c, p) for p in fphi] for c in fc])  # [i, j, channel]
+        basis = np.cos(np.outer(modes, fphi)) * np.where(modes == 0, 1.0, 2.0)[:, None] / n_fphi  # [m, j]
+        a = np.einsum("mj,ijc->imc", basis, vals)
+        psi = np.pi * (np.arange(n_psi) + 0.5) / n_psi  # midpoints on [0, pi], doubled below
+
+        def per_mode(c, tphi):
+            s_o, s_i = math.sqrt(max(1 - c * c, 0)), np.sqrt(np.maximum(1 - fc * fc, 0))
+            p = cornette_shanks(np.clip(c * fc[:, None] + s_o * s_i[:, None] * np.cos(psi)[None, :], -1, 1))
+            kernel = 2 * np.pi / n_psi * p @ np.cos(np.outer(psi, modes))  # [i, m]
+            return np.cos(np.outer(tphi, modes)) @ np.einsum("i,imc,im->mc", fw, a, kernel)
+
+        rows = "equal steps" if power == 1 else f"u^{power}"
+        print(f"| {16 * panels} x {n_fphi} | {n_tcos} x {n_tphi} | {rows} | {n_psi} | {table_errors(per_mode, n_tcos, n_tphi, power)} |")
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[1] not in ("queries", "analyse"):
