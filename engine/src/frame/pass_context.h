@@ -54,7 +54,7 @@ struct PassContext {
   FrameTarget& frame;
   AtmosphereLuts& luts;
   CloudResources& clouds;
-  const contract::AtmosphereBlock& atmosphere_block;  // as the atmosphere block holds it
+  const contract::AtmosphereBlock& atmosphere_block;  // as this frame's passes read it (Mie table on or off)
   GLuint empty_vao;
   long long plan_version;  // changes whenever the plan is rebuilt
   const PlannedPass* pass = nullptr;
