@@ -132,7 +132,7 @@ std::unique_ptr<ArgParser> makeLutFlags() {
               "  irradiance           sky irradiance on a horizontal plane, W m^-2 nm^-1, direct sun\n"
               "                       excluded, default 64x16\n"
               "  sky_view             radiance (in-scattering + ground) towards a camera at --altitude, sun\n"
-              "                       at --sun-zenith (no sun disc), default 192x108\n"
+              "                       at --sun-zenith (no sun disc), azimuth 0-180 deg from the sun, default 96x144\n"
               "  all                  every LUT above at its default size into --out-dir, as\n"
               "                       DIR/<NAME>_lut.exr, sharing one orders precomputation\n"
               "All but transmittance use the converged successive-orders solver (--orders all).");

@@ -200,8 +200,8 @@ std::vector<Row> benchRows(bool quick) {
   knob(d, "irradiance_steps", "Es64", [](auto& q) { q.irradiance_steps = 64; });
   knob(d, "irradiance_sqrt_directions", "Ed3", [](auto& q) { q.irradiance_sqrt_directions = 3; });
   knob(d, "irradiance_sqrt_directions", "Ed16", [](auto& q) { q.irradiance_sqrt_directions = 16; });
-  knob(d, "sky_view_size", "SV96x54", [](auto& q) { q.sky_view_width = 96, q.sky_view_height = 54; });
-  knob(d, "sky_view_size", "SV384x216", [](auto& q) { q.sky_view_width = 384, q.sky_view_height = 216; });
+  knob(d, "sky_view_size", "SV48x72", [](auto& q) { q.sky_view_width = 48, q.sky_view_height = 72; });
+  knob(d, "sky_view_size", "SV192x288", [](auto& q) { q.sky_view_width = 192, q.sky_view_height = 288; });
   knob(d, "sky_view_steps", "SVs10", [](auto& q) { q.sky_view_steps = 10; });
   knob(d, "sky_view_steps", "SVs90", [](auto& q) { q.sky_view_steps = 90; });
   for (int steps : {8, 16, 32, 64}) rows.push_back(perPixelRow(steps));

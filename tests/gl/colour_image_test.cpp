@@ -91,22 +91,24 @@ TEST_F(ColourImageTest, LutSkyInColourAgainstTheFullSpectrumWithinMeasuredBounds
   const model::Quantiles l = model::quantiles(lum), d = model::quantiles(de);
   const model::Quantiles ld = model::quantiles(lum_day), dd = model::quantiles(de_day);
   std::printf("  sun 0-96, all views (target luminance 1 / 3%%, CIEDE2000 0.5 / 1.5 / 3): luminance median %.2f%%  "
-              "p95 %.2f%%  max %.2f%%  CIEDE2000 median %.2f  p95 %.2f  max %.2f\n",
+              "p95 %.2f%%  max %.2f%%  CIEDE2000 median %.3f  p95 %.3f  max %.3f\n",
               100 * l.median, 100 * l.p95, 100 * l.max, d.median, d.p95, d.max);
   std::printf("  sun 0-80: luminance median %.2f%%  p95 %.2f%%  max %.2f%%  CIEDE2000 median %.2f  p95 %.2f  max %.2f\n",
               100 * ld.median, 100 * ld.p95, 100 * ld.max, dd.median, dd.p95, dd.max);
   // Measured 2026-12-25 (docs/atmosphere.md, "Colour"; EGL and OSMesa, identical digits; the
-  // Mie table, the colour table re-solved with the reference's ground fix): luminance 0.10 / 0.99
-  // / 4.48%, CIEDE2000 0.26 / 1.50 / 4.58 (with the Mie source from the SH the luminance was
-  // 0.12 / 1.31 / 9.55%); bounds x 1.25. The luminance targets (1 / 3%) and the CIEDE2000 median and p95 (0.5 / 1.5) are
-  // met; the CIEDE2000 max (3) is not: sun 96 from 10 km, printed above.
+  // Mie table, the folded 96 x 144 sky-view LUT at 40 steps, the colour table re-solved with the
+  // reference's ground fix): luminance 0.08 / 0.99 / 4.26%, CIEDE2000 0.259 / 1.511 / 4.630
+  // (192 x 108 at 30 steps: 0.10 / 0.99 / 4.48%, 0.259 / 1.499 / 4.582; with the Mie source from
+  // the SH the luminance was 0.12 / 1.31 / 9.55%); bounds x 1.25. The luminance targets (1 / 3%)
+  // and the CIEDE2000 median (0.5) are met; the CIEDE2000 p95 (1.5) is missed by 0.011 and the max
+  // (3) is not met: the 3-channel conversion sets both (sun 96 from 10 km, printed above).
   constexpr double kMargin = 1.25;
-  EXPECT_LE(l.median, kMargin * 0.0010);
+  EXPECT_LE(l.median, kMargin * 0.0008);
   EXPECT_LE(l.p95, kMargin * 0.0099);
-  EXPECT_LE(l.max, kMargin * 0.0448);
-  EXPECT_LE(d.median, kMargin * 0.26);
-  EXPECT_LE(d.p95, kMargin * 1.50);
-  EXPECT_LE(d.max, kMargin * 4.58);
+  EXPECT_LE(l.max, kMargin * 0.0426);
+  EXPECT_LE(d.median, kMargin * 0.259);
+  EXPECT_LE(d.p95, kMargin * 1.511);
+  EXPECT_LE(d.max, kMargin * 4.630);
 }
 
 }  // namespace

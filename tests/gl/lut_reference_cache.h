@@ -117,11 +117,14 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
       }
     return sum;
   };
-  double sky_rows = 0;  // the sky-view map's rows at the camera of the first case
+  double sky_rows = 0;  // the sky-view map's rows and columns at the camera of the first case
   for (int y = 0; y < q.sky_view_height; ++y)
-    sky_rows += model::lut::skyViewZenithAzimuthFromUv(Rg, Rg + (spec.sky_views.empty() ? 0.0 : spec.sky_views[0].altitude_m),
-                                                       {0.5, (y + 0.5) / q.sky_view_height},
-                                                       {q.sky_view_width, q.sky_view_height}).x * (y + 1);
+    for (int x = 0; x < q.sky_view_width; ++x) {
+      const model::lut::vec2 p = model::lut::skyViewZenithAzimuthFromUv(
+          Rg, Rg + (spec.sky_views.empty() ? 0.0 : spec.sky_views[0].altitude_m),
+          {(x + 0.5) / q.sky_view_width, (y + 0.5) / q.sky_view_height}, {q.sky_view_width, q.sky_view_height});
+      sky_rows += p.x * (y + 1) + p.y * (x + 1);
+    }
   key << "|maps " << sky_rows << "," << mapPrint(q.multiple_scattering_size, q.multiple_scattering_size, false) << ","
       << mapPrint(q.irradiance_width, q.irradiance_height, false) << ","
       << mapPrint(q.transmittance_width, q.transmittance_height, true);

@@ -123,17 +123,18 @@ TEST_F(SkyTwilightTest, SkyAndGroundAtSunZenith90To108WithinMeasuredBounds) {
   print("sun zenith 90-102 (target 2 / 6 / 12%)", a);
   print("sun zenith 102-108 (target 5 / 15% median / p95)", b);
   // Measured 2026-12-25 (EGL and OSMesa, both llvmpipe, identical to the printed digits;
-  // docs/atmosphere.md), the Mie source from the Mie table: 90-102 deg median 0.38%, p95 2.59%,
-  // max 12.05%; 102-108 deg median 2.13%, p95 12.2%, max 32.5%. Targets met: both medians and
-  // p95s; missed: the 90-102 max by 0.05 point (camera 10 km, sun 102, view zenith 92.5 deg
-  // towards the sun, 440 nm: the sky-view LUT's rows there). With the Mie source from the
-  // degree-3 SH the max was 38.5% (camera 1 km, views down through the shadowed air).
+  // docs/atmosphere.md), the Mie source from the Mie table, the sky-view LUT folded to azimuth
+  // 0-180 deg at 96 x 144 texels and 40 steps: 90-102 deg median 0.36%, p95 2.58%, max 9.36%;
+  // 102-108 deg median 2.13%, p95 12.2%, max 32.5%. Every target met. With 192 x 108 texels over
+  // the full turn the 90-102 max was 12.05% (camera 10 km, sun 102, view zenith 92.5 deg towards
+  // the sun, 440 nm: too few rows above that camera's horizon); with the Mie source from the
+  // degree-3 SH 38.5% (camera 1 km, views down through the shadowed air).
   // Bounds: measured x 1.25 (margin for other drivers' float order and transcendental functions;
-  // the two backends here agree exactly).
+  // the two backends here agree exactly); 9.36% x 1.25 stays under the 12% target.
   constexpr double kMargin = 1.25;
-  EXPECT_LT(a.median, kMargin * 0.0038);
-  EXPECT_LT(a.p95, kMargin * 0.0259);
-  EXPECT_LT(a.max, kMargin * 0.1205);
+  EXPECT_LT(a.median, kMargin * 0.0036);
+  EXPECT_LT(a.p95, kMargin * 0.0258);
+  EXPECT_LT(a.max, kMargin * 0.0936);
   EXPECT_LT(b.median, kMargin * 0.0213);
   EXPECT_LT(b.p95, kMargin * 0.122);
   EXPECT_LT(b.max, kMargin * 0.325);

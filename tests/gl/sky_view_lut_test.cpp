@@ -6,7 +6,7 @@
 //
 // Metric: relative error per texel and channel where L_ref >= 1e-4 of the LUT's largest value,
 // an absolute bound of 1e-4 of it below. Thresholds (below) are the measured errors
-// (docs/luts.md) with ~25% headroom, per case. Sources, in the GPU pass: 30 quadratically spaced
+// (docs/luts.md) with ~25% headroom, per case. Sources, in the GPU pass: 40 quadratically spaced
 // midpoint steps per ray (long grazing rays through the aerosol layer), the multiple-scattering
 // source from the degree-3 SH LUT (multiple_scattering_lut test) and its bilinear lookup, the
 // transmittance LUT's lookups of the sun; near the horizon, float geometry (theta_h from
@@ -34,19 +34,23 @@ struct Thresholds {
   double median, p95, max, low_abs;
 };
 // One per case of lutTestSpec().sky_views.
-// Test quality (48x28, multiple scattering 8x8), measured 2026-12-18 (EGL; OSMesa the same) with
-// the horizon-split maps, the sky-view rows texel-centred per half and the multiple-scattering
-// LUT's sqrt altitude axis: 100 m / 30 deg median 0.47%, p95 1.6%, max 2.0%; 1 km / 80 deg 3.4%,
-// 8.9%, 10.4%; 10 km / 94 deg (twilight) 10.5%, 33%, 37% (6.7%, 26%, 31% with the altitude linear:
-// 8 rows of the sqrt axis put 4.9 and 11 km around the camera, the linear ones 8.6 and 17 km;
-// 325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0. At this size the
-// multiple-scattering LUT has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at the ground), and
-// the sun at mu_s 0.17 of the 1 km / 80 deg case falls in its widest gap; at the default size (16
-// day texels, 32 rows) SkyAccuracyTest's day sky is 0.14 / 0.51 / 2.0%. Bounds: measured x 1.25.
-constexpr Thresholds kTestQuality[3] = {{0.0059, 0.020, 0.025, 1e-4}, {0.043, 0.111, 0.130, 1e-4}, {0.131, 0.413, 0.468, 1e-4}};
-// Default quality (192x108, multiple scattering 32x32; SKY_LUT_TEST_QUALITY=default, not in
-// ctest), measured before the twilight LUTs and the sqrt altitude axis: 0.35%, 1.6%, 2.4%; 0.69%,
-// 2.4%, 3.5%; twilight 23.7%, 35.2%, 36.6%.
+// Test quality (48x28: azimuth 0-180 deg from the sun, multiple scattering 8x8), measured
+// 2026-12-25 (EGL; OSMesa the same) with the folded sky-view map, 40 steps, the horizon-split maps,
+// the sky-view rows texel-centred per half and the multiple-scattering LUT's sqrt altitude axis:
+// 100 m / 30 deg median 0.45%, p95 1.26%, max 1.47%; 1 km / 80 deg 3.21%, 8.86%, 10.2%; 10 km /
+// 94 deg (twilight) 9.98%, 32.5%, 35.8% (with 48 columns over the full turn and 30 steps,
+// 2026-12-18: 0.47 / 1.6 / 2.0%, 3.4 / 8.9 / 10.4%, 10.5 / 33 / 37%; 6.7%, 26%, 31% in twilight
+// with the altitude linear: 8 rows of the sqrt axis put 4.9 and 11 km around the camera, the
+// linear ones 8.6 and 17 km; 325%, 576%, 923% before the twilight LUTs); below 1e-4 of the max: 0.
+// At this size the multiple-scattering LUT has 4 texels on the day side (mu_s 0, 0.11, 0.44, 1 at
+// the ground), and the sun at mu_s 0.17 of the 1 km / 80 deg case falls in its widest gap; at the
+// default size (16 day texels, 32 rows) SkyAccuracyTest's day sky is 0.12 / 0.28 / 1.03%. Bounds:
+// measured x 1.25.
+constexpr Thresholds kTestQuality[3] = {{0.0056, 0.0158, 0.0184, 1e-4}, {0.0401, 0.111, 0.128, 1e-4}, {0.125, 0.406, 0.448, 1e-4}};
+// Default quality (SKY_LUT_TEST_QUALITY=default, not in ctest; multiple scattering 32x32),
+// measured at the sky-view LUT's size of then, 192x108 over the full turn at 30 steps, before the
+// twilight LUTs and the sqrt altitude axis: 0.35%, 1.6%, 2.4%; 0.69%, 2.4%, 3.5%; twilight 23.7%,
+// 35.2%, 36.6%; not re-measured at 96x144.
 constexpr Thresholds kDefaultQuality[3] = {{0.0044, 0.021, 0.030, 1e-4}, {0.0087, 0.031, 0.044, 1e-4}, {0.30, 0.44, 0.46, 1e-4}};
 
 TEST_F(SkyViewLutTest, MatchesTheReferenceBakeTexelByTexel) {

@@ -1,7 +1,7 @@
 // The multiple-scattering / irradiance LUT map of sky/model/lut_mapping.glsl (in double): it
 // inverts itself, is monotonic in mu_s, and puts a texel centre exactly on the point's horizon
 // for every width (the map's kink; docs/luts.md says why that matters); its altitude axis is the
-// sqrt map.
+// sqrt map. The sky-view map inverts itself and folds the azimuth about the sun's vertical plane.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,6 +58,36 @@ TEST(LutMapping, HorizonFallsOnATexelCentreForEveryWidth) {
       EXPECT_GE(std::round(texel), n / 2 - 1.0);
       EXPECT_LE(std::round(texel), n / 2 + 0.0);
     }
+  }
+}
+
+// The sky-view map's columns: the azimuth from the sun folded to |phi| in [0, pi] (the sky is
+// mirror-symmetric about the sun's vertical plane), texel-centred, so phi = 0 and pi land on the
+// first and last texel centres; phi, -phi and phi + 2 pi k address the same texel; texel centres
+// map back to themselves (but row H / 2, the ground's limit at the horizon: its zenith angle is the
+// horizon's, and a view exactly there is a sky view, row H / 2 - 1).
+TEST(LutMapping, SkyViewAzimuthFoldsAboutTheSunsPlaneAndInverts) {
+  constexpr double kPi = 3.14159265358979;
+  for (double w : {4.0, 48.0, 96.0, 97.0}) {
+    const vec2 size(w, 180);
+    const double r = kRg + 1000.0;
+    EXPECT_NEAR(skyViewUvFromZenithAzimuth(kRg, r, 1.0, 0.0, size).x * w, 0.5, 1e-9) << w;
+    EXPECT_NEAR(skyViewUvFromZenithAzimuth(kRg, r, 1.0, kPi, size).x * w, w - 0.5, 1e-9) << w;
+    for (double phi : {0.1, 1.0, 2.5, 3.1}) {
+      const double u = skyViewUvFromZenithAzimuth(kRg, r, 1.0, phi, size).x;
+      for (double other : {-phi, phi + 2 * kPi, -phi - 4 * kPi, 2 * kPi - phi})
+        EXPECT_NEAR(skyViewUvFromZenithAzimuth(kRg, r, 1.0, other, size).x, u, 1e-9) << w << " " << phi << " " << other;
+    }
+    for (int x = 0; x < w; ++x)
+      for (int y : {0, 45, 89, 91, 179}) {
+        const vec2 uv((x + 0.5) / w, (y + 0.5) / 180.0);
+        const vec2 tp = skyViewZenithAzimuthFromUv(kRg, r, uv, size);
+        EXPECT_GE(tp.y, 0.0);
+        EXPECT_LE(tp.y, kPi);
+        const vec2 back = skyViewUvFromZenithAzimuth(kRg, r, tp.x, tp.y, size);
+        EXPECT_NEAR(back.x, uv.x, 1e-9) << w << " " << x << " " << y;
+        EXPECT_NEAR(back.y, uv.y, 1e-9) << w << " " << x << " " << y;
+      }
   }
 }
 

@@ -49,7 +49,8 @@ void scaleThickness(nlohmann::json& j, double s) {
 // Gates: the relative error measured on 2026-12-25 (`sky-bench --extremes`, docs/atmosphere.md),
 // llvmpipe, EGL and OSMesa measured the same, times 1.25: the multiple-scattering and irradiance
 // LUTs' sqrt altitude axis, 4 explicit orders, the Mie source from the Mie table
-// (shaders/atmosphere/ms_directions.glsl), the entry point from the impact parameter and the
+// (shaders/atmosphere/ms_directions.glsl), the sky-view LUT folded to azimuth 0-180 deg at 96 x
+// 144 texels and 40 steps (lut_mapping.glsl), the entry point from the impact parameter and the
 // per-pixel march dense at the ground end, against the orders reference with its geometric
 // ground-irradiance interpolation.
 ExtremeGate measured(double median, double p95, double max) { return {1.25 * median, 1.25 * p95, 1.25 * max}; }
@@ -65,25 +66,25 @@ const std::vector<ExtremeTableCase>& extremeTable() {
       "the orders reference refuses it: the lobe of |g| = 0.9999 (~1e-4 rad) is narrower than its direction grid "
       "integrates (sky-ref says so); finite only";
   static const std::vector<ExtremeTableCase> table = {
-      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.00192, 0.00369, 0.0247)},
-      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.00204, 0.00452, 0.00882)},
-      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.0204, 0.0287, 0.0586)},
-      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.0133, 0.104, 0.286)},
-      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00199, 0.00258, 0.0197)},
+      {"sun at the horizon (90)", "earth", 0, 90, V::Equirect, "", measured(0.00192, 0.00381, 0.0243)},
+      {"sun 96 (civil twilight)", "earth", 0, 96, V::Equirect, "", measured(0.0018, 0.0044, 0.00909)},
+      {"sun 102 (nautical twilight)", "earth", 0, 102, V::Equirect, "", measured(0.0204, 0.0287, 0.0579)},
+      {"sun 108 (astronomical twilight)", "earth", 0, 108, V::Equirect, "", measured(0.0133, 0.104, 0.288)},
+      {"sun at the zenith (0)", "earth", 0, 0, V::Equirect, "", measured(0.00199, 0.00233, 0.00448)},
       {"sun at the nadir (180)", "earth", 0, 180, V::Equirect, shadow, {}},
-      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000855, 0.00221, 0.0118)},
+      {"camera 1 mm above the ground", "earth", 1e-3, 60, V::Equirect, "", measured(0.000852, 0.00186, 0.00849)},
       {"camera at the atmosphere's top (60 km)", "earth", 60e3, 60, V::Equirect, "", measured(0.00197, 0.00377, 0.0128)},
       {"camera 100 km", "earth", 100e3, 30, V::Equirect, "", measured(0.000612, 0.00121, 0.00157)},
       {"camera 400 km", "earth", 400e3, 60, V::Equirect, "", measured(0.00112, 0.00173, 0.00186)},
       {"camera 36000 km", "earth", 36000e3, 45, V::Equirect, "", measured(0.0011, 0.0033, 0.00598)},
-      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.00222, 0.00404, 0.00505)},
-      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.00502, 0.0118, 0.0122)},
-      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.00193, 0.00416, 0.00596)},
-      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.00205, 0.00205, 0.00206)},
-      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.0045, 0.0045, 0.0161)},
-      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.0139, 0.0502, 0.0772)},
-      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00113, 0.0238, 0.049)},
-      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.000848, 0.00236, 0.0121)},
+      {"view exactly at the horizon, sun 60", "earth", 0, 60, V::Horizon, "", measured(0.00223, 0.00351, 0.00421)},
+      {"view exactly at the horizon, sun 96", "earth", 0, 96, V::Horizon, "", measured(0.00553, 0.0125, 0.013)},
+      {"view exactly at the horizon, camera 1 mm, sun 60", "earth", 1e-3, 60, V::Horizon, "", measured(0.00213, 0.00359, 0.00484)},
+      {"view exactly at the zenith, sun 60", "earth", 0, 60, V::Zenith, "", measured(0.0015, 0.0015, 0.00162)},
+      {"view exactly at the zenith, sun 100", "earth", 0, 100, V::Zenith, "", measured(0.00485, 0.00485, 0.0161)},
+      {"hazy-earth preset", "hazy-earth", 0, 60, V::Equirect, "", measured(0.0139, 0.0498, 0.0755)},
+      {"mars preset", "mars", 0, 60, V::Equirect, "", measured(0.00113, 0.0239, 0.0495)},
+      {"aerosol albedo 1 (no absorption)", "earth-aerosol-albedo-1", 0, 60, V::Equirect, "", measured(0.000849, 0.00198, 0.00878)},
       {"aerosol g +0.9999", "earth-aerosol-g+0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"aerosol g -0.9999", "earth-aerosol-g-0.9999", 0, 60, V::Equirect, unreferenced, {}},
       {"atmosphere 0.1% thick (top 60 m)", "earth-0.1%-thick", 0, 60, V::Equirect,

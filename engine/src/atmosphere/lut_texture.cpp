@@ -4,19 +4,18 @@
 
 namespace sky {
 
-void LutTexture::ensure(int width, int height, bool repeat_u, int layers) {
-  if (texture_ && width == width_ && height == height_ && repeat_u == repeat_u_ && layers == layers_) return;
+void LutTexture::ensure(int width, int height, int layers) {
+  if (texture_ && width == width_ && height == height_ && layers == layers_) return;
   texture_ = gl::createTexture(layers > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D);
   if (layers > 1) glTextureStorage3D(texture_.id(), 1, GL_RGBA32F, width, height, layers);
   else glTextureStorage2D(texture_.id(), 1, GL_RGBA32F, width, height);
   glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_S, repeat_u ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(texture_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   width_ = width;
   height_ = height;
   layers_ = layers;
-  repeat_u_ = repeat_u;
 }
 
 void LutTexture::dispatch(GLuint program) const {

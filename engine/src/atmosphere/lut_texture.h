@@ -7,8 +7,9 @@ namespace sky {
 
 class LutTexture {
  public:
-  // (Re)allocates when the size changed; `repeat_u` makes u wrap (the sky-view azimuth).
-  void ensure(int width, int height, bool repeat_u = false, int layers = 1);
+  // (Re)allocates when the size changed. Both axes clamp: every LUT map puts texel centres at its
+  // ends (lut_mapping.glsl), the sky-view azimuth included (folded to [0, pi]).
+  void ensure(int width, int height, int layers = 1);
   // Binds the texture as image IMAGE_OUT_0 and dispatches `program` over its texels.
   void dispatch(GLuint program) const;
   GLuint id() const { return texture_.id(); }
@@ -20,7 +21,6 @@ class LutTexture {
  private:
   gl::Texture texture_;
   int width_ = 0, height_ = 0, layers_ = 1;
-  bool repeat_u_ = false;
 };
 
 }  // namespace sky

@@ -30,19 +30,19 @@ void runMultipleScatteringLut(PassContext& ctx) {
     return;
   }
   // Successive orders on the SH grid: order n reads L_{n-1} and writes L_n and the running total.
-  luts.total.ensure(size, size, false, 10);
-  luts.order_a.ensure(size, size, false, 10);
-  luts.order_b.ensure(size, size, false, 10);
+  luts.total.ensure(size, size, 10);
+  luts.order_a.ensure(size, size, 10);
+  luts.order_b.ensure(size, size, 10);
   // The Mie table: kernels per altitude row first (one texel column per field node of either
   // node set, a row per view cosine, MIE_TABLE_MODES / 4 layers per altitude row).
   const bool mie = ctx.atmosphere_block.mie_table_component >= 0;
   params.lut_rows = size;
   params.mie_modes = 0;
   if (mie) {
-    luts.mie_total.ensure(size, size, false, contract::MIE_TABLE_LAYERS);
-    luts.mie_order_a.ensure(size, size, false, contract::MIE_TABLE_LAYERS);
-    luts.mie_order_b.ensure(size, size, false, contract::MIE_TABLE_LAYERS);
-    luts.mie_kernel.ensure(16 * (contract::COSINE_PANELS + contract::HIGHER_PANELS), contract::MIE_TABLE_COS, false,
+    luts.mie_total.ensure(size, size, contract::MIE_TABLE_LAYERS);
+    luts.mie_order_a.ensure(size, size, contract::MIE_TABLE_LAYERS);
+    luts.mie_order_b.ensure(size, size, contract::MIE_TABLE_LAYERS);
+    luts.mie_kernel.ensure(16 * (contract::COSINE_PANELS + contract::HIGHER_PANELS), contract::MIE_TABLE_COS,
                            size * contract::MIE_TABLE_MODES / 4);
     params.mie_modes = std::min(contract::MIE_TABLE_MODES, std::max(q.multiple_scattering_sqrt_directions,
                                                                     q.multiple_scattering_higher_sqrt_directions));

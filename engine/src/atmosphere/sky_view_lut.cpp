@@ -6,7 +6,7 @@ namespace sky {
 
 void runSkyViewLut(PassContext& ctx) {
   const AtmosphereQuality& q = ctx.content.sky.quality;
-  ctx.luts.sky_view.ensure(q.sky_view_width, q.sky_view_height, /*repeat_u=*/true);
+  ctx.luts.sky_view.ensure(q.sky_view_width, q.sky_view_height);
   contract::SkyViewLutParams params{};
   params.ray_steps = q.sky_view_steps;
   ctx.blocks.set(params);

@@ -86,7 +86,7 @@ const Table<AtmosphereQuality>& atmosphereQualityTable() {
       integer("irradiance_height", &Q::irradiance_height, 4, 1024, "irradiance LUT texels in altitude"),
       integer("irradiance_steps", &Q::irradiance_steps, 1, 256, "irradiance march steps per direction"),
       integer("irradiance_sqrt_directions", &Q::irradiance_sqrt_directions, 2, 64, "sqrt of the direction count"),
-      integer("sky_view_width", &Q::sky_view_width, 4, 4096, "sky-view LUT texels in azimuth"),
+      integer("sky_view_width", &Q::sky_view_width, 4, 4096, "sky-view LUT texels in azimuth, 0 to 180 deg from the sun"),
       integer("sky_view_height", &Q::sky_view_height, 4, 4096, "sky-view LUT texels in zenith angle"),
       integer("sky_view_steps", &Q::sky_view_steps, 1, 1024, "sky-view march steps per texel"),
       integer("per_pixel_steps", &Q::per_pixel_steps, 1, 1024, "per-pixel march steps"),
@@ -283,7 +283,7 @@ AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
     q.multiple_scattering_higher_sqrt_directions = 2;
     q.multiple_scattering_mie_table = false;
     q.irradiance_width = 32, q.irradiance_height = 8, q.irradiance_steps = 8, q.irradiance_sqrt_directions = 4;
-    q.sky_view_width = 96, q.sky_view_height = 54, q.sky_view_steps = 15;
+    q.sky_view_width = 48, q.sky_view_height = 72, q.sky_view_steps = 20;
     q.per_pixel_steps = 16;
     return q;
   }
@@ -293,7 +293,7 @@ AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
     q.multiple_scattering_orders = 5, q.multiple_scattering_higher_steps = 32;
     q.multiple_scattering_higher_sqrt_directions = 8;
     q.irradiance_width = 128, q.irradiance_height = 32, q.irradiance_steps = 32, q.irradiance_sqrt_directions = 16;
-    q.sky_view_width = 384, q.sky_view_height = 216, q.sky_view_steps = 60;
+    q.sky_view_width = 192, q.sky_view_height = 288, q.sky_view_steps = 80;
     q.per_pixel_steps = 64;
     return q;
   }

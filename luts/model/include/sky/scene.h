@@ -67,8 +67,10 @@ struct AtmosphereQuality {
   int irradiance_width = 64, irradiance_height = 16;          // [4, 1024]
   int irradiance_steps = 32;                                  // [1, 256]
   int irradiance_sqrt_directions = 12;                        // [2, 64]
-  int sky_view_width = 192, sky_view_height = 108;            // [4, 4096]
-  int sky_view_steps = 30;                                    // [1, 1024]
+  // Sky view: azimuth 0-180 deg from the sun (the sky is mirror-symmetric about the sun's
+  // vertical plane) x zenith rows crowded at the horizon (lut_mapping.glsl).
+  int sky_view_width = 96, sky_view_height = 144;             // [4, 4096]
+  int sky_view_steps = 40;                                    // [1, 1024]
   int per_pixel_steps = 32;                                   // [1, 1024]
   int aerial_perspective_size = 32;                           // froxels per axis [4, 256]
   int aerial_perspective_steps = 2;                           // march steps per slice [1, 64]

@@ -137,8 +137,13 @@ LUT_FN vec2 multipleScatteringHMuSFromUv(Number Rg, Number Rt, vec2 uv, vec2 siz
   return vec2(h, muSFromHUnit(Rg, h, unitFromTexelCoord(uv.x, size.x), size.x));
 }
 
-// Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r: u = azimuth from the
-// sun / (2 pi), wrapping (the texture repeats in u, so the wrap has no seam); rows non-linear in
+// Sky-view LUT (Hillaire 2020, section 5.3), per view at camera radius r. Columns: the azimuth
+// from the sun's, folded to |phi| in [0, pi]: the sky of a spherically symmetric atmosphere over a
+// uniform ground is mirror-symmetric about the sun's vertical plane, so a full turn would store
+// every value twice. Texel-centred, u = (|phi| / pi (W - 1) + 0.5) / W: the sun's azimuth and the
+// antisolar one sit on texel centres (the texture clamps in u), where the even function has zero
+// slope and the fold no kink. Half the columns of a full turn at the same azimuth step leave
+// texels for the rows, where twilight needs them. Rows non-linear in
 // the view zenith angle theta so that texels crowd at the horizon, with the horizon at
 // theta_h = pi - beta, beta = acos(sqrt(r^2 - Rg^2) / r):
 //   sky, rows 0 .. n_s - 1 (n_s = floor(H / 2)):  s = 1 - sqrt(1 - theta / theta_h) in [0, 1]
@@ -164,8 +169,9 @@ LUT_FN vec2 skyViewUvFromZenithAzimuth(Number Rg, Number r, Number theta, Number
   Number row = 0.0;
   if (theta <= theta_h) row = (1.0 - sqrt(max(1.0 - theta / theta_h, 0.0))) * (n_s - 1.0);
   else row = n_s + sqrt(clamp((theta - theta_h) / max(beta, 1e-6), 0.0, 1.0)) * (size.y - n_s - 1.0);
-  const Number u = phi / (2.0 * 3.14159265358979);
-  return vec2(u - floor(u), (row + 0.5) / size.y);
+  const Number turns = phi / (2.0 * 3.14159265358979);
+  const Number folded = 2.0 * abs(turns - floor(turns + 0.5));  // |phi| / pi, in [0, 1]
+  return vec2((folded * (size.x - 1.0) + 0.5) / size.x, (row + 0.5) / size.y);
 }
 LUT_FN vec2 skyViewZenithAzimuthFromUv(Number Rg, Number r, vec2 uv, vec2 size) {
   const Number theta_h = skyViewHorizonZenith(Rg, r);
@@ -180,7 +186,8 @@ LUT_FN vec2 skyViewZenithAzimuthFromUv(Number Rg, Number r, vec2 uv, vec2 size) 
     const Number b = clamp((row - n_s) / (size.y - n_s - 1.0), 0.0, 1.0);
     theta = theta_h + beta * b * b;
   }
-  return vec2(theta, 2.0 * 3.14159265358979 * uv.x);
+  const Number folded = clamp((uv.x * size.x - 0.5) / (size.x - 1.0), 0.0, 1.0);
+  return vec2(theta, 3.14159265358979 * folded);
 }
 
 // Irradiance LUT: horizontal-plane irradiance E(h, mu_s), the multiple-scattering LUT's map.

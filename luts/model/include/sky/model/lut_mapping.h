@@ -11,6 +11,7 @@ namespace sky::model::lut {
 
 using Number = double;
 using vec2 = glm::dvec2;
+using std::abs;
 using std::acos;
 using std::asin;
 using std::cos;
