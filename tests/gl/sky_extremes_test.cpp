@@ -1,6 +1,6 @@
 // The LUT sky where it is hardest: twilight (sun 90-108 deg), a camera at 100 km (above the
 // 60 km atmosphere: the per-pixel march serves it) and in orbit. Gated: finite, non-negative,
-// no seam at the sky-view azimuth wrap. Reported: the error against the all-orders reference
+// no seam at the sky-view LUT's azimuth fold. Reported: the error against the all-orders reference
 // (the twilight sky falls by orders of magnitude; relative error there is printed, not gated).
 #include <algorithm>
 #include <cmath>
@@ -63,9 +63,9 @@ TEST_F(SkyExtremesTest, TwilightAndHighCamerasAreFiniteAndReportTheirError) {
 }
 
 // The sky is symmetric about the sun's vertical plane, so the equirect columns either side of the
-// sun's azimuth (column 0 at +half a pixel, the last at -half a pixel) must match: a seam at the
-// sky-view LUT's azimuth wrap would break that.
-TEST_F(SkyExtremesTest, NoSeamAtTheSkyViewAzimuthWrap) {
+// sun's azimuth (column 0 at +half a pixel, the last at -half a pixel) must match: a seam where
+// the sky-view LUT folds the azimuth (phi and -phi address the same texels) would break that.
+TEST_F(SkyExtremesTest, NoSeamAtTheSkyViewAzimuthFold) {
   Renderer renderer(glContext());
   for (double sun : {30.0, 85.0, 100.0}) {
     const Image img = capture(renderer, {500, sun}, 128, 64);
