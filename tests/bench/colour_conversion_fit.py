@@ -11,9 +11,14 @@ per-row least squares weighted by 1 / Y):
 
 - per sun zenith (the engine's conversion; reproduces `sky_model_tests --gtest_filter=ChannelColour.*`);
 - per sun zenith and view-zenith band, and also per camera altitude (fitted on the fit set);
-- "oracle": fitted on each eval scene's (and band's) own views, the best any such matrix can do.
+- "oracle": fitted on each eval scene's (and band's) own views, the best a least-squares matrix can do.
 
-    python3 tests/bench/colour_conversion_fit.py [tests/data/sky_colour_reference.csv]
+With --ciede (needs scipy, about 5 min): matrices that minimise CIEDE2000 itself instead of the
+relative XYZ residual, the p-norm (mean of dE^p)^(1/p) of the fit views' CIEDE2000 by Nelder-Mead
+from the least-squares matrix (p = 2: a least-squares fit in CIEDE2000; p = 16: close to the
+minimax): per sun zenith, per sun zenith and camera altitude, and the oracle per eval scene.
+
+    python3 tests/bench/colour_conversion_fit.py [--ciede] [tests/data/sky_colour_reference.csv]
 
 Needs numpy.
 """
@@ -86,6 +91,33 @@ def fit(samples):
     return np.array([np.linalg.lstsq(a, np.array([s[k] / s["Y"] for s in samples]), rcond=None)[0] for k in "XYZ"])
 
 
+def scene_white(samples):
+    """The engine's white per scene (camera altitude, sun zenith): its brightest sky view's Y."""
+    white = {}
+    for s in samples:
+        key = (s["altitude"], s["sun_zenith"])
+        white[key] = max(white.get(key, 0.0), s["Y"])
+    return white
+
+
+def fit_ciede(samples, p):
+    """The 3x3 matrix minimising (mean dE^p)^(1/p) over `samples`, from the least-squares one."""
+    from scipy.optimize import minimize
+
+    white = scene_white(samples)
+    refs = [lab((s["X"], s["Y"], s["Z"]), white[(s["altitude"], s["sun_zenith"])]) for s in samples]
+
+    def norm(x):
+        m = x.reshape(3, 3)
+        de = np.array([ciede2000(r, lab(m @ channels(s), white[(s["altitude"], s["sun_zenith"])]))
+                       for r, s in zip(refs, samples)])
+        return np.mean(de ** p) ** (1 / p)
+
+    start = fit(samples).ravel()
+    return minimize(norm, start, method="Nelder-Mead",
+                    options={"maxiter": 4000, "xatol": 1e-9, "fatol": 1e-6}).x.reshape(3, 3)
+
+
 def evaluate(convert, samples):
     scenes = {}
     for s in samples:
@@ -119,7 +151,7 @@ def held_linear(matrices, suns, sun):
     return (1 - f) * matrices[i] + f * matrices[i + 1]
 
 
-def main(path):
+def main(path, ciede):
     sky = load(path)
     fit_set = [s for s in sky if s["set"] == "fit"]
     eval_set = [s for s in sky if s["set"] == "eval"]
@@ -163,6 +195,27 @@ def main(path):
     rows.append(("oracle: fitted on each eval scene", oracle(False)))
     rows.append((f"oracle: fitted on each eval scene and view-zenith band {bands[1:-1]}", oracle(True)))
 
+    if ciede:
+        altitudes = sorted({s["altitude"] for s in fit_set})
+
+        def per_sun_altitude(fitter):
+            table = {a: [fitter([s for s in fit_set if s["sun_zenith"] == z and s["altitude"] == a]) for z in suns]
+                     for a in altitudes}
+            return lambda s: held_linear(table[s["altitude"]], suns, s["sun_zenith"]) @ channels(s)
+
+        ciede_sun = [fit_ciede([s for s in fit_set if s["sun_zenith"] == z], 2) for z in suns]
+        rows.append(("CIEDE2000-fitted (p 2) per sun zenith",
+                     lambda s: held_linear(ciede_sun, suns, s["sun_zenith"]) @ channels(s)))
+        rows.append(("least squares per sun zenith and camera altitude", per_sun_altitude(fit)))
+        rows.append(("CIEDE2000-fitted (p 2) per sun zenith and camera altitude",
+                     per_sun_altitude(lambda v: fit_ciede(v, 2))))
+        groups = {}
+        for s in eval_set:
+            groups.setdefault((s["altitude"], s["sun_zenith"]), []).append(s)
+        minimax = {k: fit_ciede(v, 16) for k, v in groups.items()}
+        rows.append(("oracle: CIEDE2000-fitted (p 16) on each eval scene",
+                     lambda s: minimax[(s["altitude"], s["sun_zenith"])] @ channels(s)))
+
     print(f"eval set: {len(eval_set)} sky views; fit set: {len(fit_set)} (sun zenith {', '.join(f'{z:g}' for z in suns)})\n")
     print("| conversion | luminance median | p95 | max | CIEDE2000 median | p95 | max | worst view |")
     print("|---|---:|---:|---:|---:|---:|---:|---|")
@@ -173,4 +226,5 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "tests/data/sky_colour_reference.csv")
+    args = [a for a in sys.argv[1:] if a != "--ciede"]
+    main(args[0] if args else "tests/data/sky_colour_reference.csv", "--ciede" in sys.argv[1:])
