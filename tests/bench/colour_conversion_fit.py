@@ -13,7 +13,7 @@ per-row least squares weighted by 1 / Y):
 - per sun zenith and view-zenith band, and also per camera altitude (fitted on the fit set);
 - "oracle": fitted on each eval scene's (and band's) own views, the best a least-squares matrix can do.
 
-With --ciede (needs scipy, about 5 min): matrices that minimise CIEDE2000 itself instead of the
+With --ciede (needs scipy, about 3 min on 2 cores): matrices that minimise CIEDE2000 itself instead of the
 relative XYZ residual, the p-norm (mean of dE^p)^(1/p) of the fit views' CIEDE2000 by Nelder-Mead
 from the least-squares matrix (p = 2: a least-squares fit in CIEDE2000; p = 16: close to the
 minimax): per sun zenith, per sun zenith and camera altitude, and the oracle per eval scene.
