@@ -106,28 +106,30 @@ inline LutReference lutReference(const ref::Atmosphere& atm, const LutTestSpec& 
   // The texels' coordinates through the LUT maps (lut_mapping.glsl) are part of the key too, so a
   // change of a map re-bakes instead of comparing the GPU's texels with stale positions.
   const double Rg = atm.bottom_radius_m, Rt = atm.top_radius_m;
-  auto mapPrint = [&](int w, int h, bool transmittance) {
+  // Sum over the texel centres of a map's (x, y) from uv; x weighted by `x_weight` (radii in m).
+  auto mapPrint = [](int w, int h, double x_weight, auto map) {
     double sum = 0;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const model::lut::vec2 uv{(x + 0.5) / w, (y + 0.5) / h}, size{w, h};
-        const model::lut::vec2 p = transmittance ? model::lut::transmittanceRMuFromUv(Rg, Rt, uv, size)
-                                                 : model::lut::multipleScatteringHMuSFromUv(Rg, Rt, uv, size);
-        sum += p.x * 1e-6 + p.y * (x + 1);
+        const model::lut::vec2 p = map(model::lut::vec2{(x + 0.5) / w, (y + 0.5) / h}, model::lut::vec2{w, h});
+        sum += p.x * x_weight + p.y * (x + 1);
       }
     return sum;
   };
-  double sky_rows = 0;  // the sky-view map's rows and columns at the camera of the first case
-  for (int y = 0; y < q.sky_view_height; ++y)
-    for (int x = 0; x < q.sky_view_width; ++x) {
-      const model::lut::vec2 p = model::lut::skyViewZenithAzimuthFromUv(
-          Rg, Rg + (spec.sky_views.empty() ? 0.0 : spec.sky_views[0].altitude_m),
-          {(x + 0.5) / q.sky_view_width, (y + 0.5) / q.sky_view_height}, {q.sky_view_width, q.sky_view_height});
-      sky_rows += p.x * (y + 1) + p.y * (x + 1);
-    }
-  key << "|maps " << sky_rows << "," << mapPrint(q.multiple_scattering_size, q.multiple_scattering_size, false) << ","
-      << mapPrint(q.irradiance_width, q.irradiance_height, false) << ","
-      << mapPrint(q.transmittance_width, q.transmittance_height, true);
+  const double r_sky = Rg + (spec.sky_views.empty() ? 0.0 : spec.sky_views[0].altitude_m);  // first case's camera
+  auto skyView = [&](model::lut::vec2 uv, model::lut::vec2 size) {
+    return model::lut::skyViewZenithAzimuthFromUv(Rg, r_sky, uv, size);
+  };
+  auto multipleScattering = [&](model::lut::vec2 uv, model::lut::vec2 size) {
+    return model::lut::multipleScatteringHMuSFromUv(Rg, Rt, uv, size);
+  };
+  auto transmittance = [&](model::lut::vec2 uv, model::lut::vec2 size) {
+    return model::lut::transmittanceRMuFromUv(Rg, Rt, uv, size);
+  };
+  key << "|maps " << mapPrint(q.sky_view_width, q.sky_view_height, 1.0, skyView) << ","
+      << mapPrint(q.multiple_scattering_size, q.multiple_scattering_size, 1e-6, multipleScattering) << ","
+      << mapPrint(q.irradiance_width, q.irradiance_height, 1e-6, multipleScattering) << ","
+      << mapPrint(q.transmittance_width, q.transmittance_height, 1e-6, transmittance);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(lutCacheHash(key.str())));
   const std::filesystem::path dir(SKY_REFERENCE_CACHE_DIR);
