@@ -206,7 +206,7 @@ DensityProfile parseDensity(const json& j, const std::string& field) {
     g->values = numbers(j, "values", field, n, R(limits::kDensity));
     p.grid = g;
   } else {
-    fail(field + ".type must be exponential|constant|layers|grid (got '" + type + "')");
+    fail(field + ".type must be exponential|constant|layers|grid (got '" + printableKey(type) + "')");
   }
   return p;
 }
@@ -230,7 +230,7 @@ PhaseFunction parsePhase(const json& j, const std::string& field) {
       found = true;
     }
   }
-  if (!found) fail(field + ".type must be " + allowed + " (got '" + type + "')");
+  if (!found) fail(field + ".type must be " + allowed + " (got '" + printableKey(type) + "')");
   if (j.contains("g")) p.g = number(j, "g", field, R(limits::kAsymmetry));
   if (j.contains("g_back")) p.g_back = number(j, "g_back", field, R(limits::kAsymmetry));
   if (j.contains("weight")) p.weight = number(j, "weight", field, {0, 1});

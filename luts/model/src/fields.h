@@ -163,7 +163,7 @@ E parseName(const Names<E>& names, const std::string& value, const std::string& 
   for (const auto& [n, e] : names) {
     if (n == value) return e;
   }
-  fail(path + " must be " + namesText(names) + " (got '" + value + "')");
+  fail(path + " must be " + namesText(names) + " (got '" + printableKey(value) + "')");
 }
 
 template <class E>
