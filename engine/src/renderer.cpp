@@ -478,7 +478,7 @@ Image Renderer::readTonemapped() const {
 
 glm::dmat3 Renderer::radianceToLinearSrgb() const {
   if (!impl_->has_frame) throw std::logic_error("radianceToLinearSrgb: no frame rendered");
-  return sky::radianceToLinearSrgb(impl_->view.sun_zenith_rad);
+  return sky::radianceToLinearSrgb(impl_->view.sun_zenith_rad, impl_->view.camera_altitude_m);
 }
 
 void Renderer::blitTonemapped(unsigned framebuffer, int width, int height) const {

@@ -2,15 +2,18 @@
 // wavelengths (360, 370, ..., 830 nm: the CIE 1931 range, on the 10 nm grid of the Bruneton 2017
 // tables, so no spectrum is extrapolated), integrated against the CIE 1931 2-degree functions to
 // XYZ, together with the same solve's samples at the engine's channel wavelengths (680, 550,
-// 440 nm, all on the grid). The table it writes (luts/data/sky_colour_reference.csv) is what the
-// engine's channel-to-colour conversion is fitted to and judged against (sky/model/colour_fit.h).
+// 440 nm, all on the grid). The table it writes (tests/data/sky_colour_reference.csv) is what the
+// engine's channel-to-colour conversion is fitted to and judged against (sky/model/channel_colour.h).
 //
-// Two disjoint sets of views (column `set`), both for cameras at 0, 1 and 10 km:
-//   eval: sun zenith 0, 30, 60, 80, 90, 96; the pixel centres of a 16 x 17 equirect image,
-//         columns 0-7 (azimuth 11.25 ... 168.75; the other half mirrors them), rows 0-10 (zenith
-//         5.3 ... 84.7, the horizon at 90, the ground at 100.6 and 111.2 deg);
-//   fit:  sun zenith 15, 45, 70, 85, 93, 98; directions between them (azimuth 0, 22.5 ... 180,
-//         zenith 0, 21.2, 42.4, 63.5, 74.1, 84.7, 90, 105.9, 116.5);
+// Disjoint sets of views (column `set`):
+//   eval: cameras 0, 1 and 10 km, sun zenith 0, 30, 60, 80, 90, 96; the pixel centres of a
+//         16 x 17 equirect image, columns 0-7 (azimuth 11.25 ... 168.75; the other half mirrors
+//         them), rows 0-10 (zenith 5.3 ... 84.7, the horizon at 90, the ground at 100.6 and 111.2);
+//   fit:  sun zenith 15, 45, 70, 82.5, 85, 87.5, 91.5, 93, 95, 97, 98, cameras 0, 1, 2, 3, 5, 7,
+//         10, 20, 50 km; directions between the eval's (azimuth 0, 22.5 ... 180, zenith 0, 21.2,
+//         42.4, 63.5, 74.1, 84.7, 90, 105.9, 116.5);
+//   altitude: the eval's sun angles and directions from cameras at 4 and 30 km (between the
+//         fit's altitudes);
 //   spot: the zenith and the horizon opposite the sun from the ground at the eval sun angles.
 // kind `sky` is a view's radiance; kind `white` is a white Lambertian horizontal surface at the
 // camera, (E_direct + E_diffuse) / pi, the spectrum of lit ground (view columns 0).
@@ -43,9 +46,8 @@ struct ColourQuery {
 
 std::vector<ColourQuery> colourQueries(bool quick) {
   std::vector<ColourQuery> out;
-  const std::vector<double> cameras = {0.0, 1000.0, 10000.0};
-  auto add = [&](const char* set, const std::vector<double>& suns, const std::vector<double>& azimuths,
-                 const std::vector<double>& zeniths) {
+  auto add = [&](const char* set, const std::vector<double>& suns, const std::vector<double>& cameras,
+                 const std::vector<double>& azimuths, const std::vector<double>& zeniths) {
     for (double sz : suns) {
       for (double h : cameras) {
         out.push_back({set, "white", h, sz, 0, 0});
@@ -65,13 +67,21 @@ std::vector<ColourQuery> colourQueries(bool quick) {
   // fit: directions between them (the zenith, rows' edges, the horizon's grazing views, ground).
   for (int j : {0, 2, 4, 6, 7, 8}) fit_zen.push_back(180.0 * j / 17.0);
   fit_zen.insert(fit_zen.end(), {90.0, 180.0 * 10 / 17.0, 180.0 * 11 / 17.0});
+  const std::vector<double> eval_cameras = {0.0, 1000.0, 10000.0};
   if (quick) {
-    add("eval", {0, 90}, {90, 270}, {90, 100});
-    add("fit", {45, 93}, {0, 180}, {0, 95});
+    add("eval", {0, 90}, eval_cameras, {90, 270}, {90, 100});
+    add("fit", {45, 93}, eval_cameras, {0, 180}, {0, 95});
     return out;
   }
-  add("eval", {0, 30, 60, 80, 90, 96}, eval_az, eval_zen);
-  add("fit", {15, 45, 70, 85, 93, 98}, fit_az, fit_zen);
+  const std::vector<double> eval_suns = {0, 30, 60, 80, 90, 96};
+  add("eval", eval_suns, eval_cameras, eval_az, eval_zen);
+  // fit: sun angles dense through twilight and camera altitudes dense near the ground (the
+  // aerosol's scale height is 1.2 km), where the right matrix changes fastest.
+  add("fit", {15, 45, 70, 82.5, 85, 87.5, 91.5, 93, 95, 97, 98},
+      {0.0, 1000.0, 2000.0, 3000.0, 5000.0, 7000.0, 10000.0, 20000.0, 50000.0}, fit_az, fit_zen);
+  // altitude: the eval views from cameras between the fit's altitudes (4 and 30 km), where the
+  // engine's matrix is interpolated in the camera altitude.
+  add("altitude", eval_suns, {4000.0, 30000.0}, eval_az, eval_zen);
   // spot: the zenith and the horizon opposite the sun from the ground (the views quoted by the
   // issue that asked for this table), at the eval sun angles.
   for (double sz : {0.0, 30.0, 60.0, 80.0, 90.0, 96.0}) {
@@ -81,18 +91,19 @@ std::vector<ColourQuery> colourQueries(bool quick) {
   return out;
 }
 
-// The matrix file: the per-sun fit and where it came from.
+// The matrix file: the engine's fit and where it came from.
 std::string matrixFile(const std::vector<model::ColourSample>& rows, const std::string& source) {
   const std::vector<model::ColourSample> fit = model::fitSamples(rows);
-  const model::SunChannelMatrices m = model::fitChannelToXyzPerSun(fit);
+  const model::ChannelMatrixTable m = model::fitChannelMatrixTable(fit, model::ColourFitObjective::kCiede2000, true);
   std::ostringstream h;
   h << "The engine's conversion of channel radiance (W m^-2 sr^-1 nm^-1 at 680, 550, 440 nm) to CIE 1931\n"
-    << "XYZ in cd m^-2: XYZ = M(sun zenith) (L680, L550, L440), one matrix per sun zenith angle (deg),\n"
-    << "linear in the sun zenith between them and held beyond the ends (sky/model/channel_colour.h).\n"
-    << "Each is the least squares fit, sum |M L - XYZ|^2 / Y^2, to that sun angle's sky views of the fit set\n"
-    << "of the colour reference (" << fit.size() << " views in all; " << source << ").\n"
+    << "XYZ in cd m^-2: XYZ = M(sun zenith, camera altitude) (L680, L550, L440), one matrix per camera altitude (m)\n"
+    << "and sun zenith angle at the camera (deg), bilinear between them and held beyond the ends\n"
+    << "(sky/model/channel_colour.h). Each minimises the RMS CIEDE2000 (CIELAB relative to the scene's brightest\n"
+    << "view) of that scene's sky views in the fit set of the colour reference, by Nelder-Mead from the least\n"
+    << "squares fit sum |M L - XYZ|^2 / Y^2 (" << fit.size() << " views in all; " << source << ").\n"
     << "Written by: sky-ref colour --table tests/data/sky_colour_reference.csv --matrix luts/data/sky_colour_matrix.csv";
-  return model::formatSunChannelMatrices(m, h.str());
+  return model::formatChannelMatrixTable(m, h.str());
 }
 
 }  // namespace
@@ -114,8 +125,8 @@ std::unique_ptr<ArgParser> makeColourFlags() {
   p->addOutput("--out", "FILE", {}, "write the CSV to FILE (through a temporary file renamed into place; - for stdout)",
               true);
   p->addOutput("--spectra", "FILE", {}, "also write every row's 48 radiance samples (CSV, one row per query)", true);
-  p->addOutput("--matrix", "FILE", {}, "write the channel-to-XYZ matrices fitted to the table's fit set, one per sun zenith "
-              "(luts/data/sky_colour_matrix.csv, sky/model/channel_colour.h)", true);
+  p->addOutput("--matrix", "FILE", {}, "write the channel-to-XYZ matrices fitted to the table's fit set, one per camera "
+              "altitude and sun zenith (luts/data/sky_colour_matrix.csv, sky/model/channel_colour.h)", true);
   p->addText("--table", "FILE", "fit --matrix to this reference table (a previous --out) instead of solving");
   return p;
 }

@@ -54,9 +54,9 @@ std::vector<std::string> splitList(const std::string& flag, const std::string& t
   while (true) {
     const size_t comma = text.find(',', begin);
     const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    if (item.empty()) throw UsageError(rule + " (got '" + text + "')");
+    if (item.empty()) throw UsageError(rule + " (got '" + model::printableKey(text) + "')");
     if (std::find(allowed.begin(), allowed.end(), item) == allowed.end())
-      throw UsageError(rule + " (got unknown name '" + item + "')");
+      throw UsageError(rule + " (got unknown name '" + model::printableKey(item) + "')");
     out.push_back(item);
     if (comma == std::string::npos) break;
     begin = comma + 1;

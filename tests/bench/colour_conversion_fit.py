@@ -1,22 +1,24 @@
 #!/usr/bin/env python3
-"""Can a 3-channel conversion that also depends on the view reach CIEDE2000 max 3?
+"""How much freedom does a 3-channel conversion need to carry the sky's colour?
 
 The engine converts its three channel radiances (680 / 550 / 440 nm) to CIE XYZ with one 3x3
-matrix per sun zenith (luts/data/sky_colour_matrix.csv, fitted to the fit set of
-tests/data/sky_colour_reference.csv). Its eval-set CIEDE2000 max, 4.70, is at the horizon from
-10 km at sun 96 deg. This script refits the conversion with more freedom and reports the eval
-set's luminance error and CIEDE2000 (median / p95 / max), with the engine's metric
-(sky/model/channel_colour.h: CIELAB against a D65 white whose Y is the scene's brightest sky view;
-per-row least squares weighted by 1 / Y):
+matrix per sun zenith and camera altitude, fitted to CIEDE2000 on the fit set of
+tests/data/sky_colour_reference.csv (luts/data/sky_colour_matrix.csv, sky/model/channel_colour.h).
+This script fits the conversion with less and with more freedom and reports the eval set's
+luminance error and CIEDE2000 (median / p95 / max), with the engine's metric (CIELAB against a
+D65 white whose Y is the scene's brightest sky view):
 
-- per sun zenith (the engine's conversion; reproduces `sky_model_tests --gtest_filter=ChannelColour.*`);
-- per sun zenith and view-zenith band, and also per camera altitude (fitted on the fit set);
+- least squares (per-row, weighted by 1 / Y) per sun zenith; per sun zenith and view-zenith band,
+  and also per camera altitude (fitted on the fit set);
 - "oracle": fitted on each eval scene's (and band's) own views, the best a least-squares matrix can do.
 
-With --ciede (needs scipy, about 3 min on 2 cores): matrices that minimise CIEDE2000 itself instead of the
-relative XYZ residual, the p-norm (mean of dE^p)^(1/p) of the fit views' CIEDE2000 by Nelder-Mead
+With --ciede (needs scipy, about 8 min on 2 cores): matrices that minimise CIEDE2000 itself instead of
+the relative XYZ residual, the p-norm (mean of dE^p)^(1/p) of the fit views' CIEDE2000 by Nelder-Mead
 from the least-squares matrix (p = 2: a least-squares fit in CIEDE2000; p = 16: close to the
-minimax): per sun zenith, per sun zenith and camera altitude, and the oracle per eval scene.
+minimax): per sun zenith, per sun zenith and camera altitude (the engine's; this row reproduces
+`sky_model_tests --gtest_filter=ChannelColour.*` to about 0.01, the two Nelder-Mead runs stopping
+at slightly different points), and the oracle per eval scene. p95 here is the value at rank
+0.95 (n - 1), the tests' the nearest rank: they can differ by one view.
 
     python3 tests/bench/colour_conversion_fit.py [--ciede] [tests/data/sky_colour_reference.csv]
 
@@ -157,7 +159,7 @@ def main(path, ciede):
     eval_set = [s for s in sky if s["set"] == "eval"]
     suns = sorted({s["sun_zenith"] for s in fit_set})
     per_sun = [fit([s for s in fit_set if s["sun_zenith"] == z]) for z in suns]
-    rows = [("per sun zenith (the engine)", lambda s: held_linear(per_sun, suns, s["sun_zenith"]) @ channels(s))]
+    rows = [("least squares per sun zenith", lambda s: held_linear(per_sun, suns, s["sun_zenith"]) @ channels(s))]
 
     def banded(bands, by_altitude):
         def band(s):
@@ -178,8 +180,8 @@ def main(path, ciede):
         return convert
 
     bands = [0, 80, 88, 92, 180]
-    rows.append((f"per sun zenith and view-zenith band {bands[1:-1]}", banded(bands, False)))
-    rows.append((f"per sun zenith, camera altitude and view-zenith band {bands[1:-1]}", banded(bands, True)))
+    rows.append((f"least squares per sun zenith and view-zenith band {bands[1:-1]}", banded(bands, False)))
+    rows.append((f"least squares per sun zenith, camera altitude and view-zenith band {bands[1:-1]}", banded(bands, True)))
 
     def oracle(with_bands):
         def key(s):
@@ -192,8 +194,8 @@ def main(path, ciede):
         table = {k: fit(v) for k, v in groups.items()}
         return lambda s: table[key(s)] @ channels(s)
 
-    rows.append(("oracle: fitted on each eval scene", oracle(False)))
-    rows.append((f"oracle: fitted on each eval scene and view-zenith band {bands[1:-1]}", oracle(True)))
+    rows.append(("oracle: least squares on each eval scene", oracle(False)))
+    rows.append((f"oracle: least squares on each eval scene and view-zenith band {bands[1:-1]}", oracle(True)))
 
     if ciede:
         altitudes = sorted({s["altitude"] for s in fit_set})
@@ -207,7 +209,7 @@ def main(path, ciede):
         rows.append(("CIEDE2000-fitted (p 2) per sun zenith",
                      lambda s: held_linear(ciede_sun, suns, s["sun_zenith"]) @ channels(s)))
         rows.append(("least squares per sun zenith and camera altitude", per_sun_altitude(fit)))
-        rows.append(("CIEDE2000-fitted (p 2) per sun zenith and camera altitude",
+        rows.append(("CIEDE2000-fitted (p 2) per sun zenith and camera altitude (the engine)",
                      per_sun_altitude(lambda v: fit_ciede(v, 2))))
         groups = {}
         for s in eval_set:

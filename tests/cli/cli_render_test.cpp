@@ -47,7 +47,8 @@ TEST_F(CliRenderTest, WritesExrPngAndStats) {
   EXPECT_EQ(exr.width, 96);
   EXPECT_EQ(exr.height, 48);
   // The radiance (R, G, B at 680, 550, 440 nm) and the displayed colour (srgb.*: linear sRGB,
-  // Y in cd m^-2) = radianceToLinearSrgb(the scene's sun zenith) of the radiance, pixel by pixel.
+  // Y in cd m^-2) = radianceToLinearSrgb(the scene's sun zenith and camera altitude) of the
+  // radiance, pixel by pixel.
   ASSERT_EQ(exr.channels, 6);
   ASSERT_EQ(exr.channel_names.size(), 6u);
   int at[6];
@@ -58,7 +59,7 @@ TEST_F(CliRenderTest, WritesExrPngAndStats) {
       if (exr.channel_names[static_cast<size_t>(c)] == names[k]) at[k] = c;
     ASSERT_GE(at[k], 0) << names[k];
   }
-  const glm::dmat3 m = sky::radianceToLinearSrgb(70.0 * std::numbers::pi / 180.0);  // the camera is above the origin
+  const glm::dmat3 m = sky::radianceToLinearSrgb(70.0 * std::numbers::pi / 180.0, 500.0);  // the camera is above the origin
   double max_rel = 0;
   for (int y = 0; y < exr.height; ++y) {
     for (int x = 0; x < exr.width; ++x) {

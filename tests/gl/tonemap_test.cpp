@@ -1,8 +1,8 @@
-// tonemap: the displayed colour is the CPU's conversion of the radiance, for the frame's sun.
-// The tone-mapped image must equal sRGB-encode(ACES(exposure * M(sun zenith) L)) of the radiance
-// image pixel by pixel, with M = radianceToLinearSrgb(sun zenith at the camera) (the per-sun
-// matrices of luts/data/sky_colour_matrix.csv), and Renderer::radianceToLinearSrgb() must be that
-// frame's M: the EXR's srgb channels and a host's own tone mapping use it.
+// tonemap: the displayed colour is the CPU's conversion of the radiance, for the frame's sun and
+// camera altitude. The tone-mapped image must equal sRGB-encode(ACES(exposure * M L)) of the
+// radiance image pixel by pixel, with M = radianceToLinearSrgb(sun zenith at the camera, camera
+// altitude) (the matrices of luts/data/sky_colour_matrix.csv), and Renderer::radianceToLinearSrgb()
+// must be that frame's M: the EXR's srgb channels and a host's own tone mapping use it.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -23,17 +23,18 @@ double srgbEncode(double c) { return c > 0.0031308 ? 1.055 * std::pow(c, 1.0 / 2
 TEST_F(TonemapTest, DisplayedColourIsTheSunDependentConversionOfTheRadiance) {
   Renderer r(glContext());
   glm::dmat3 noon{0.0};
-  for (double sun_deg : {30.0, 93.0}) {
+  // Noon from the ground; dusk from 5 km, between the fitted altitudes (1 and 10 km).
+  for (const auto& [sun_deg, altitude_m] : {std::pair{30.0, 0.0}, std::pair{93.0, 5000.0}}) {
     SCOPED_TRACE(sun_deg);
     Scene s;
     s.width = 48;
     s.height = 24;
-    s.camera = {0.0, Projection::Equirect, 0.0, 0.0, 70.0};  // at the origin: its zenith is the world's
+    s.camera = {altitude_m, Projection::Equirect, 0.0, 0.0, 70.0};  // above the origin: its zenith is the world's
     s.sun.zenith_deg = sun_deg;
     s.exposure.ev100 = sun_deg < 90 ? 14.0 : 4.0;  // twilight is ~10^3 darker
     r.setScene(s, OutputRequest{true});
     r.renderFrame();
-    const glm::dmat3 m = sky::radianceToLinearSrgb(sun_deg * std::numbers::pi / 180.0);
+    const glm::dmat3 m = sky::radianceToLinearSrgb(sun_deg * std::numbers::pi / 180.0, altitude_m);
     const glm::dmat3 frame = r.radianceToLinearSrgb();
     // The frame's sun zenith comes back from its direction (acos of a dot product): rounding only.
     for (int c = 0; c < 3; ++c)
@@ -59,12 +60,16 @@ TEST_F(TonemapTest, DisplayedColourIsTheSunDependentConversionOfTheRadiance) {
     EXPECT_LE(worst, 0.6 / 255.0);
     EXPECT_GT(lit, L.width * L.height / 4) << "the exposure left the image dark: the test checks nothing";
   }
-  // The conversion follows the sun: twilight's matrix is not noon's.
-  const glm::dmat3 dusk = sky::radianceToLinearSrgb(93.0 * std::numbers::pi / 180.0);
-  double diff = 0;
-  for (int c = 0; c < 3; ++c)
-    for (int k = 0; k < 3; ++k) diff = std::max(diff, std::abs(dusk[c][k] - noon[c][k]) / std::abs(noon[c][c]));
-  EXPECT_GT(diff, 0.01);
+  // The conversion follows the sun (twilight's matrix is not noon's) and the camera's altitude.
+  auto difference = [](const glm::dmat3& a, const glm::dmat3& b) {
+    double d = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a[c][k] - b[c][k]) / std::abs(b[c][c]));
+    return d;
+  };
+  const double dusk_rad = 93.0 * std::numbers::pi / 180.0;
+  EXPECT_GT(difference(sky::radianceToLinearSrgb(dusk_rad, 0.0), noon), 0.01);
+  EXPECT_GT(difference(sky::radianceToLinearSrgb(dusk_rad, 10000.0), sky::radianceToLinearSrgb(dusk_rad, 0.0)), 0.01);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ Image readImageFile(const std::string& path);  // float pixels, any format OpenI
 // srgb.B = radiance_to_srgb applied per pixel: linear sRGB (IEC 61966-2-1 primaries, D65 white,
 // no transfer curve) scaled so that Y is luminance in cd m^-2, before the exposure and the tone
 // curve (the PNG is sRGB-encode(ACES(exposure * srgb))). Pass the frame's conversion,
-// Renderer::radianceToLinearSrgb() (or radianceToLinearSrgb(sun zenith), sky/lighting.h).
+// Renderer::radianceToLinearSrgb() (or radianceToLinearSrgb(sun zenith, camera altitude), sky/lighting.h).
 Image withDisplayColour(const Image& radiance, const glm::dmat3& radiance_to_srgb);
 
 }  // namespace sky

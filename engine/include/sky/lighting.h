@@ -48,12 +48,13 @@ struct HostLightingResources {
 
 // The matrix that takes the engine's channel radiance (680, 550, 440 nm samples) to linear sRGB
 // scaled so that Y is luminance in cd m^-2, for the sun at `sun_zenith_rad` from the camera's
-// zenith: 3x3 matrices fitted by least squares, one per sun angle, to the CPU reference's sky
-// spectra at 48 wavelengths through the CIE 1931 2-degree functions, linear in the sun zenith
-// between 15 and 98 deg and held beyond (its error against the full spectrum: docs/atmosphere.md,
-// "Colour"). What the engine's tone mapping applies first (Renderer::radianceToLinearSrgb() gives
-// the last frame's), and what a host's own tone mapping needs (column-major, glm).
-glm::dmat3 radianceToLinearSrgb(double sun_zenith_rad);
+// zenith and the camera at `camera_altitude_m` above the ground: 3x3 matrices fitted to CIEDE2000,
+// one per sun angle and camera altitude, on the CPU reference's sky spectra at 48 wavelengths
+// through the CIE 1931 2-degree functions, bilinear between sun 15 and 98 deg and camera 0 and
+// 10 km and held beyond (its error against the full spectrum: docs/atmosphere.md, "Colour").
+// What the engine's tone mapping applies first (Renderer::radianceToLinearSrgb() gives the last
+// frame's), and what a host's own tone mapping needs (column-major, glm).
+glm::dmat3 radianceToLinearSrgb(double sun_zenith_rad, double camera_altitude_m);
 
 // GLSL 4.50 the host pastes after its #version line: uniforms sky_aerial_inscatter,
 // sky_aerial_transmittance (sampler3D) and sky_aerial_max_distance (float) that the host binds

@@ -94,7 +94,8 @@ class Renderer {
 
   Image readRadiance() const;    // RGB float, W m^-2 sr^-1 nm^-1 at (680, 550, 440) nm
   Image readTonemapped() const;  // RGB in [0,1], sRGB-encoded; requires a planned tonemap pass
-  // The colour conversion of the last frame (its sun zenith at the camera; sky/lighting.h).
+  // The colour conversion of the last frame (its sun zenith at the camera and the camera's
+  // altitude; sky/lighting.h).
   glm::dmat3 radianceToLinearSrgb() const;
   // Copies the tone-mapped image into `framebuffer` (0 = the host's default) of the given size.
   void blitTonemapped(unsigned framebuffer, int width, int height) const;

@@ -3,13 +3,14 @@
 #include <stdexcept>
 
 #include "gl/offscreen_backends.h"
+#include "sky/model/json_text.h"
 
 namespace sky {
 
 Backend parseBackend(const std::string& name) {
   if (name == "egl") return Backend::Egl;
   if (name == "osmesa") return Backend::OSMesa;
-  throw std::invalid_argument("--backend must be one of egl|osmesa (got '" + name + "')");
+  throw std::invalid_argument("--backend must be one of egl|osmesa (got '" + model::printableKey(name) + "')");
 }
 
 std::string backendName(Backend b) {

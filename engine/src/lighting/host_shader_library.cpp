@@ -25,8 +25,8 @@ std::string hostShaderLibrary() {
   return text;
 }
 
-glm::dmat3 radianceToLinearSrgb(double sun_zenith_rad) {
-  const SpectralToSrgb m = channelSpectralToSrgb(sun_zenith_rad);
+glm::dmat3 radianceToLinearSrgb(double sun_zenith_rad, double camera_altitude_m) {
+  const SpectralToSrgb m = channelSpectralToSrgb(sun_zenith_rad, camera_altitude_m);
   glm::dmat3 out;
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) out[col][row] = m.m[row][col];

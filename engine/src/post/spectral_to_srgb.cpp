@@ -7,10 +7,10 @@
 
 namespace sky {
 
-SpectralToSrgb channelSpectralToSrgb(double sun_zenith_rad) {
+SpectralToSrgb channelSpectralToSrgb(double sun_zenith_rad, double camera_altitude_m) {
   // Column c is the sRGB of the channel vector e_c (the conversion is linear in the samples).
   const model::ChannelMatrix xyz =
-      model::channelMatrixAt(model::engineChannelToXyz(), sun_zenith_rad * 180.0 / std::numbers::pi);
+      model::channelMatrixAt(model::engineChannelToXyz(), sun_zenith_rad * 180.0 / std::numbers::pi, camera_altitude_m);
   SpectralToSrgb out{};
   for (int c = 0; c < 3; ++c) {
     const std::array<double, 3> rgb =

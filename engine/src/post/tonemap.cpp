@@ -8,8 +8,9 @@
 namespace sky {
 
 void runTonemap(PassContext& ctx) {
-  // The sky's spectra change with the sun: the conversion follows it (a few flops per frame).
-  const SpectralToSrgb m = channelSpectralToSrgb(ctx.view.sun_zenith_rad);
+  // The sky's spectra change with the sun and the camera's altitude: the conversion follows both
+  // (a few flops per frame).
+  const SpectralToSrgb m = channelSpectralToSrgb(ctx.view.sun_zenith_rad, ctx.view.camera_altitude_m);
   contract::PostBlock post{};
   for (int col = 0; col < 3; ++col) {
     for (int row = 0; row < 3; ++row) post.spectral_to_srgb.col[col][static_cast<size_t>(row)] = static_cast<float>(m.m[row][col]);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sky/model/nelder_mead.h"
 #include "sky/model/colour_difference.h"
 #include "sky/model/resources.h"
 #include "sky/model/units.h"
@@ -110,8 +111,9 @@ std::vector<ColourSample> parseColourReference(const std::string& text, const st
     ColourSample s;
     s.set = cells[0];
     s.kind = cells[1];
-    if ((s.set != "fit" && s.set != "eval" && s.set != "spot") || (s.kind != "sky" && s.kind != "white"))
-      throw std::runtime_error(where + ": set must be fit|eval|spot and kind sky|white");
+    if ((s.set != "fit" && s.set != "eval" && s.set != "altitude" && s.set != "spot") ||
+        (s.kind != "sky" && s.kind != "white"))
+      throw std::runtime_error(where + ": set must be fit|eval|altitude|spot and kind sky|white");
     double v[10];
     for (size_t k = 0; k < 10; ++k) v[k] = parseCell(cells[k + 2], where);
     s.altitude_m = v[0];
@@ -151,6 +153,65 @@ ChannelMatrix fitChannelToXyz(const std::vector<ColourSample>& samples) {
   return m;
 }
 
+namespace {
+
+// The exposure white of each scene (sun zenith, camera altitude): its brightest sky view's Y.
+std::map<std::pair<double, double>, double> sceneWhites(const std::vector<ColourSample>& samples) {
+  std::map<std::pair<double, double>, double> white_y;
+  for (const ColourSample& s : samples) {
+    if (s.kind != "sky") continue;
+    double& w = white_y[{s.sun_zenith_deg, s.altitude_m}];
+    w = std::max(w, s.xyz.y);
+  }
+  return white_y;
+}
+
+// The white luminance a sample is scored against: its scene's, or a lit white surface's own.
+double whiteFor(const ColourSample& s, const std::map<std::pair<double, double>, double>& white_y) {
+  return s.kind == "white" ? s.xyz.y : white_y.at({s.sun_zenith_deg, s.altitude_m});
+}
+
+}  // namespace
+
+double ciede2000Norm(const ChannelMatrix& m, const std::vector<ColourSample>& samples, double p) {
+  if (!(p >= 1)) throw std::invalid_argument("ciede2000Norm: p must be >= 1");
+  const auto white_y = sceneWhites(samples);
+  double sum = 0;
+  size_t n = 0;
+  for (const ColourSample& s : samples) {
+    if (!(s.xyz.y > 0)) continue;
+    sum += std::pow(viewError(m, s, whiteFor(s, white_y)).ciede2000, p);
+    ++n;
+  }
+  if (n == 0) throw std::runtime_error("ciede2000Norm: no samples with Y > 0");
+  return std::pow(sum / static_cast<double>(n), 1.0 / p);
+}
+
+ChannelMatrix fitChannelToCiede2000(const std::vector<ColourSample>& samples, double p) {
+  const ChannelMatrix start = fitChannelToXyz(samples);
+  // Variables in units of each row's largest entry, so that one simplex step (5%) and one
+  // tolerance suit the rows X, Y, Z alike: m_rc = start_rc + x_3r+c max_c' |start_rc'|.
+  double scale[3];
+  for (int r = 0; r < 3; ++r)
+    scale[r] = std::max({std::abs(start.m[r][0]), std::abs(start.m[r][1]), std::abs(start.m[r][2])});
+  auto matrixOf = [&](const std::vector<double>& x) {
+    ChannelMatrix m = start;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.m[r][c] += x[static_cast<size_t>(3 * r + c)] * scale[r];
+    return m;
+  };
+  NelderMeadOptions o;
+  o.x_tolerance = 1e-7;  // 1e-7 of a row's scale: far below what moves a CIEDE2000 digit
+  o.f_tolerance = 1e-9;
+  const NelderMeadResult r = minimiseNelderMead(
+      [&](const std::vector<double>& x) { return ciede2000Norm(matrixOf(x), samples, p); }, std::vector<double>(9, 0.0),
+      o);
+  if (!r.converged)
+    throw std::runtime_error("fitChannelToCiede2000: Nelder-Mead did not converge in " +
+                             std::to_string(r.evaluations) + " evaluations");
+  return matrixOf(r.x);
+}
+
 std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all) {
   std::vector<ColourSample> fit;
   for (const ColourSample& s : all)
@@ -158,84 +219,124 @@ std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all) {
   return fit;
 }
 
-SunChannelMatrices fitChannelToXyzPerSun(const std::vector<ColourSample>& fit) {
-  std::map<double, std::vector<ColourSample>> by_sun;  // ordered: ascending sun zenith
-  for (const ColourSample& s : fit) by_sun[s.sun_zenith_deg].push_back(s);
-  if (by_sun.empty()) throw std::runtime_error("fitChannelToXyzPerSun: no samples");
-  SunChannelMatrices out;
-  for (const auto& [sun, samples] : by_sun) {
-    out.sun_zenith_deg.push_back(sun);
-    out.matrix.push_back(fitChannelToXyz(samples));
+ChannelMatrixTable fitChannelMatrixTable(const std::vector<ColourSample>& fit, ColourFitObjective objective,
+                                         bool per_altitude) {
+  // (altitude, sun zenith) -> samples; ordered, so the table comes out altitude-major ascending.
+  std::map<std::pair<double, double>, std::vector<ColourSample>> groups;
+  for (const ColourSample& s : fit) groups[{per_altitude ? s.altitude_m : 0.0, s.sun_zenith_deg}].push_back(s);
+  if (groups.empty()) throw std::runtime_error("fitChannelMatrixTable: no samples");
+  ChannelMatrixTable out;
+  for (const auto& [key, samples] : groups) {
+    if (out.altitude_m.empty() || key.first != out.altitude_m.back()) out.altitude_m.push_back(key.first);
+    if (out.altitude_m.size() == 1) out.sun_zenith_deg.push_back(key.second);
+  }
+  if (groups.size() != out.altitude_m.size() * out.sun_zenith_deg.size())
+    throw std::runtime_error("fitChannelMatrixTable: the fit set must hold every sun zenith at every altitude");
+  for (const auto& [key, samples] : groups)
+    out.matrix.push_back(objective == ColourFitObjective::kCiede2000
+                             ? fitChannelToCiede2000(samples, kEngineCiede2000Norm)
+                             : fitChannelToXyz(samples));
+  return out;
+}
+
+namespace {
+
+// Where x falls in the ascending axis: the lower index and the weight of the next, held beyond
+// the ends (NaN: the first entry).
+std::pair<size_t, double> axisWeight(const std::vector<double>& axis, double x) {
+  if (axis.size() == 1 || !(x > axis.front())) return {0, 0.0};
+  if (x >= axis.back()) return {axis.size() - 1, 0.0};
+  const size_t k = static_cast<size_t>(std::upper_bound(axis.begin(), axis.end(), x) - axis.begin()) - 1;
+  return {k, (x - axis[k]) / (axis[k + 1] - axis[k])};
+}
+
+}  // namespace
+
+ChannelMatrix channelMatrixAt(const ChannelMatrixTable& m, double sun_zenith_deg, double altitude_m) {
+  if (m.altitude_m.empty() || m.sun_zenith_deg.empty() ||
+      m.matrix.size() != m.altitude_m.size() * m.sun_zenith_deg.size())
+    throw std::logic_error("channelMatrixAt: empty or mismatched table");
+  const auto [a, ta] = axisWeight(m.altitude_m, altitude_m);
+  const auto [z, tz] = axisWeight(m.sun_zenith_deg, sun_zenith_deg);
+  const size_t a1 = std::min(a + 1, m.altitude_m.size() - 1), z1 = std::min(z + 1, m.sun_zenith_deg.size() - 1);
+  ChannelMatrix out;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      const double lo = (1 - tz) * m.at(a, z).m[r][c] + tz * m.at(a, z1).m[r][c];
+      const double hi = (1 - tz) * m.at(a1, z).m[r][c] + tz * m.at(a1, z1).m[r][c];
+      out.m[r][c] = (1 - ta) * lo + ta * hi;
+    }
   }
   return out;
 }
 
-ChannelMatrix channelMatrixAt(const SunChannelMatrices& m, double sun_zenith_deg) {
-  const std::vector<double>& z = m.sun_zenith_deg;
-  if (z.empty() || z.size() != m.matrix.size()) throw std::logic_error("channelMatrixAt: empty or mismatched table");
-  if (!(sun_zenith_deg > z.front())) return m.matrix.front();  // NaN too: the day's matrix
-  if (sun_zenith_deg >= z.back()) return m.matrix.back();
-  const size_t k = static_cast<size_t>(std::upper_bound(z.begin(), z.end(), sun_zenith_deg) - z.begin()) - 1;
-  const double t = (sun_zenith_deg - z[k]) / (z[k + 1] - z[k]);
-  ChannelMatrix out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out.m[r][c] = (1 - t) * m.matrix[k].m[r][c] + t * m.matrix[k + 1].m[r][c];
-  return out;
-}
-
-std::string formatSunChannelMatrices(const SunChannelMatrices& m, const std::string& header) {
+std::string formatChannelMatrixTable(const ChannelMatrixTable& m, const std::string& header) {
   std::ostringstream o;
   std::istringstream h(header);
   std::string line;
   while (std::getline(h, line)) o << "# " << line << "\n";
   o.precision(17);
-  o << "sun_zenith,row,L680,L550,L440\n";
+  o << "altitude,sun_zenith,row,L680,L550,L440\n";
   const char* names[3] = {"X", "Y", "Z"};
-  for (size_t k = 0; k < m.matrix.size(); ++k) {
-    for (int r = 0; r < 3; ++r) {
-      const ChannelMatrix& a = m.matrix[k];
-      o << m.sun_zenith_deg[k] << "," << names[r] << "," << a.m[r][0] << "," << a.m[r][1] << "," << a.m[r][2] << "\n";
+  for (size_t a = 0; a < m.altitude_m.size(); ++a) {
+    for (size_t k = 0; k < m.sun_zenith_deg.size(); ++k) {
+      const ChannelMatrix& e = m.at(a, k);
+      for (int r = 0; r < 3; ++r)
+        o << m.altitude_m[a] << "," << m.sun_zenith_deg[k] << "," << names[r] << "," << e.m[r][0] << "," << e.m[r][1]
+          << "," << e.m[r][2] << "\n";
     }
   }
   return o.str();
 }
 
-SunChannelMatrices parseSunChannelMatrices(const std::string& text, const std::string& what) {
+ChannelMatrixTable parseChannelMatrixTable(const std::string& text, const std::string& what) {
   static const char* kRows[3] = {"X", "Y", "Z"};
-  SunChannelMatrices out;
+  static const char* kHeader[6] = {"altitude", "sun_zenith", "row", "L680", "L550", "L440"};
+  ChannelMatrixTable out;
+  std::vector<std::pair<double, double>> keys;  // (altitude, sun zenith) of each matrix, in file order
   bool header = false;
   int row = 0;  // the next of X, Y, Z
   for (const CsvRow& line : csvRows(text)) {
     const std::vector<std::string>& cells = line.cells;
     const std::string where = what + " line " + std::to_string(line.line_no);
-    if (cells.size() != 5) throw std::runtime_error(where + ": expected 5 columns");
+    if (cells.size() != 6) throw std::runtime_error(where + ": expected 6 columns");
     if (!header) {
-      if (cells[0] != "sun_zenith" || cells[1] != "row" || cells[2] != "L680" || cells[3] != "L550" || cells[4] != "L440")
-        throw std::runtime_error(where + ": expected the header sun_zenith,row,L680,L550,L440");
+      for (size_t k = 0; k < 6; ++k)
+        if (cells[k] != kHeader[k])
+          throw std::runtime_error(where + ": expected the header altitude,sun_zenith,row,L680,L550,L440");
       header = true;
       continue;
     }
-    const double sun = parseCell(cells[0], where);
-    if (cells[1] != kRows[row]) throw std::runtime_error(where + ": expected the row '" + kRows[row] + "'");
+    const std::pair<double, double> key = {parseCell(cells[0], where), parseCell(cells[1], where)};
+    if (cells[2] != kRows[row]) throw std::runtime_error(where + ": expected the row '" + kRows[row] + "'");
     if (row == 0) {
-      if (!out.sun_zenith_deg.empty() && !(sun > out.sun_zenith_deg.back()))
-        throw std::runtime_error(where + ": sun_zenith must increase from one matrix to the next");
-      out.sun_zenith_deg.push_back(sun);
+      if (!keys.empty() && !(key > keys.back()))
+        throw std::runtime_error(where + ": matrices must be in ascending altitude, then sun_zenith");
+      keys.push_back(key);
       out.matrix.emplace_back();
-    } else if (sun != out.sun_zenith_deg.back()) {
-      throw std::runtime_error(where + ": the rows X, Y, Z of one matrix must have one sun_zenith");
+    } else if (key != keys.back()) {
+      throw std::runtime_error(where + ": the rows X, Y, Z of one matrix must have one altitude and sun_zenith");
     }
-    for (int c = 0; c < 3; ++c) out.matrix.back().m[row][c] = parseCell(cells[static_cast<size_t>(c) + 2], where);
+    for (int c = 0; c < 3; ++c) out.matrix.back().m[row][c] = parseCell(cells[static_cast<size_t>(c) + 3], where);
     row = (row + 1) % 3;
   }
-  if (!header || out.matrix.empty() || row != 0)
-    throw std::runtime_error(what + ": expected a header and, per sun zenith, the rows X, Y, Z");
+  if (!header || keys.empty() || row != 0)
+    throw std::runtime_error(what + ": expected a header and, per altitude and sun zenith, the rows X, Y, Z");
+  for (const auto& [alt, sun] : keys) {
+    if (out.altitude_m.empty() || alt != out.altitude_m.back()) out.altitude_m.push_back(alt);
+    if (out.altitude_m.size() == 1) out.sun_zenith_deg.push_back(sun);
+  }
+  // A full grid: every altitude holds the first altitude's sun angles, in order.
+  bool grid = keys.size() == out.altitude_m.size() * out.sun_zenith_deg.size();
+  for (size_t i = 0; grid && i < keys.size(); ++i)
+    grid = keys[i] == std::pair{out.altitude_m[i / out.sun_zenith_deg.size()], out.sun_zenith_deg[i % out.sun_zenith_deg.size()]};
+  if (!grid) throw std::runtime_error(what + ": every altitude must hold the same sun_zenith angles");
   return out;
 }
 
-const SunChannelMatrices& engineChannelToXyz() {
-  static const SunChannelMatrices m =
-      parseSunChannelMatrices(readDataTable("sky_colour_matrix.csv"), "sky_colour_matrix.csv");
+const ChannelMatrixTable& engineChannelToXyz() {
+  static const ChannelMatrixTable m =
+      parseChannelMatrixTable(readDataTable("sky_colour_matrix.csv"), "sky_colour_matrix.csv");
   return m;
 }
 
@@ -260,20 +361,12 @@ namespace {
 // The error of converting each sample with matrixFor(sample) (one matrix, or its sun's).
 template <class MatrixFor>
 ConversionError pooledError(const MatrixFor& matrixFor, const std::vector<ColourSample>& samples) {
-  // The exposure white of each scene: the brightest sky view's Y.
-  std::map<std::pair<double, double>, double> white_y;
-  for (const ColourSample& s : samples) {
-    if (s.kind != "sky") continue;
-    double& w = white_y[{s.sun_zenith_deg, s.altitude_m}];
-    w = std::max(w, s.xyz.y);
-  }
+  const auto white_y = sceneWhites(samples);
   std::vector<double> lum, de;
   double sum = 0;
   for (const ColourSample& s : samples) {
     if (!(s.xyz.y > 0)) continue;
-    // A lit white surface is exposed for itself (its own Y is the white).
-    const double wy = s.kind == "white" ? s.xyz.y : white_y[{s.sun_zenith_deg, s.altitude_m}];
-    const ViewError v = viewError(matrixFor(s), s, wy);
+    const ViewError v = viewError(matrixFor(s), s, whiteFor(s, white_y));
     lum.push_back(std::abs(v.luminance));
     sum += v.luminance;
     de.push_back(v.ciede2000);
@@ -292,8 +385,8 @@ ConversionError conversionError(const ChannelMatrix& m, const std::vector<Colour
   return pooledError([&](const ColourSample&) -> const ChannelMatrix& { return m; }, samples);
 }
 
-ConversionError conversionError(const SunChannelMatrices& m, const std::vector<ColourSample>& samples) {
-  return pooledError([&](const ColourSample& s) { return channelMatrixAt(m, s.sun_zenith_deg); }, samples);
+ConversionError conversionError(const ChannelMatrixTable& m, const std::vector<ColourSample>& samples) {
+  return pooledError([&](const ColourSample& s) { return channelMatrixAt(m, s.sun_zenith_deg, s.altitude_m); }, samples);
 }
 
 }  // namespace sky::model

@@ -297,7 +297,7 @@ AtmosphereQuality atmosphereQualityLevel(const std::string& level) {
     q.per_pixel_steps = 64;
     return q;
   }
-  throw std::invalid_argument("sky.quality_level must be low|default|high (got '" + level + "')");
+  throw std::invalid_argument("sky.quality_level must be low|default|high (got '" + model::printableKey(level) + "')");
 }
 
 Scene sceneFromJson(const std::string& text, const std::string& origin) {
