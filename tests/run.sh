@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds with warnings as errors, runs the default test suite
-# (everything but the "slow" label), then builds the CPU reference alone (-DSKY_BUILD_GL=OFF: it
-# must not need the engine) and runs its tool; then a GL-free sanitizer build runs the model, fuzz
-# corpus and reference unit tests under ASan + UBSan, and each fuzz harness fuzzes for a minute.
+# (everything but the "slow" label); then a GL-free sanitizer build (-DSKY_BUILD_GL=OFF: the model,
+# the CPU reference and sky-ref must build and run without the engine, and this build is the proof)
+# runs the model, fuzz corpus, sky-ref CLI and reference unit tests under ASan + UBSan, and each
+# fuzz harness fuzzes for a minute.
 # Usage: bash tests/run.sh [extra ctest args]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -10,10 +11,6 @@ bash "$root/.ci/install-deps.sh"
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSKY_WERROR=ON
 cmake --build "$root/build" -j"$(nproc)"
 (cd "$root/build" && ctest -LE slow --output-on-failure -j"$(nproc)" "$@")
-cmake -S "$root" -B "$root/build-nogl" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSKY_WERROR=ON -DSKY_BUILD_GL=OFF
-cmake --build "$root/build-nogl" -j"$(nproc)" --target sky-ref sky_model_tests
-"$root/build-nogl/tests/model/sky_model_tests" --gtest_brief=1
-"$root/build-nogl/luts/sky-ref" radiance --sun-zenith 30 --view-zenith 60 --view-azimuth 90 --orders 1 --quiet
 
 # Step: sanitizers. clang-14 with -fsanitize=address,undefined,float-cast-overflow (CMake option
 # SKY_SANITIZE; SKY_FUZZ adds the libFuzzer harnesses), GL-free: the model unit tests, the fuzz
