@@ -154,6 +154,21 @@ TEST(ChannelColour, CompiledInMatricesAreTheCiede2000FitOfTheReference) {
       for (int c = 0; c < 3; ++c) EXPECT_EQ(back.matrix[k].m[r][c], m.matrix[k].m[r][c]);
 }
 
+TEST(ChannelColour, FitRefusesAFitSetThatIsNotAGrid) {
+  // One scene missing (1 km, sun 45), or one altitude with other sun angles: no table to
+  // interpolate, an error rather than matrices at the wrong angles.
+  std::vector<ColourSample> holed, shifted;
+  for (const ColourSample& s : fitSamples(reference())) {
+    if (s.altitude_m != 1000 || s.sun_zenith_deg != 45) holed.push_back(s);
+    ColourSample t = s;
+    if (t.altitude_m == 1000 && t.sun_zenith_deg == 45) t.sun_zenith_deg = 46;
+    shifted.push_back(t);
+  }
+  for (const auto* v : {&holed, &shifted})
+    EXPECT_THROW(fitChannelMatrixTable(*v, ColourFitObjective::kRelativeXyzLeastSquares, true), std::runtime_error);
+  EXPECT_NO_THROW(fitChannelMatrixTable(holed, ColourFitObjective::kRelativeXyzLeastSquares, false));
+}
+
 TEST(ChannelColour, MatrixIsBilinearInTheSunZenithAndAltitudeAndHeldBeyondTheFittedValues) {
   const ChannelMatrixTable& m = engineChannelToXyz();
   const size_t na = m.altitude_m.size(), nz = m.sun_zenith_deg.size();

@@ -51,7 +51,7 @@ struct HostLightingResources {
 // zenith and the camera at `camera_altitude_m` above the ground: 3x3 matrices fitted to CIEDE2000,
 // one per sun angle and camera altitude, on the CPU reference's sky spectra at 48 wavelengths
 // through the CIE 1931 2-degree functions, bilinear between sun 15 and 98 deg and camera 0 and
-// 10 km and held beyond (its error against the full spectrum: docs/atmosphere.md, "Colour").
+// 50 km and held beyond (its error against the full spectrum: docs/atmosphere.md, "Colour").
 // What the engine's tone mapping applies first (Renderer::radianceToLinearSrgb() gives the last
 // frame's), and what a host's own tone mapping needs (column-major, glm).
 glm::dmat3 radianceToLinearSrgb(double sun_zenith_rad, double camera_altitude_m);

@@ -230,8 +230,13 @@ ChannelMatrixTable fitChannelMatrixTable(const std::vector<ColourSample>& fit, C
     if (out.altitude_m.empty() || key.first != out.altitude_m.back()) out.altitude_m.push_back(key.first);
     if (out.altitude_m.size() == 1) out.sun_zenith_deg.push_back(key.second);
   }
-  if (groups.size() != out.altitude_m.size() * out.sun_zenith_deg.size())
-    throw std::runtime_error("fitChannelMatrixTable: the fit set must hold every sun zenith at every altitude");
+  // A full grid: every altitude holds the first altitude's sun angles (the map's order is the
+  // table's, altitude-major).
+  bool grid = groups.size() == out.altitude_m.size() * out.sun_zenith_deg.size();
+  size_t i = 0;
+  for (auto g = groups.begin(); grid && g != groups.end(); ++g, ++i)
+    grid = g->first == std::pair{out.altitude_m[i / out.sun_zenith_deg.size()], out.sun_zenith_deg[i % out.sun_zenith_deg.size()]};
+  if (!grid) throw std::runtime_error("fitChannelMatrixTable: the fit set must hold every sun zenith at every altitude");
   for (const auto& [key, samples] : groups)
     out.matrix.push_back(objective == ColourFitObjective::kCiede2000
                              ? fitChannelToCiede2000(samples, kEngineCiede2000Norm)

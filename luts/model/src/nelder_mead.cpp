@@ -94,9 +94,8 @@ NelderMeadResult minimiseNelderMead(const std::function<double(const std::vector
   for (int k = 0; k < o.restarts && evaluations < o.max_evaluations; ++k) {
     const NelderMeadResult again = runOnce(f, r.x, o, evaluations);
     const bool improved = again.value < r.value;
-    if (improved) r = again;
+    if (improved) r = again;  // else r keeps its point and its convergence
     r.evaluations = evaluations;
-    r.converged = again.converged;
     if (!improved) break;
   }
   return r;
