@@ -62,7 +62,7 @@ std::vector<ColourSample> fitSamples(const std::vector<ColourSample>& all);
 // and camera altitude of the fit set (the sky's spectra at noon and in twilight, and from the
 // ground and from 10 km, need different matrices), bilinear in the sun zenith and the altitude
 // between the fitted values and held beyond the first and the last of each (sun 15-98 deg,
-// camera 0-10 km; the eval set measures sun 0-96 from 0, 1 and 10 km, the altitude set from 4
+// camera 0-50 km; the eval set measures sun 0-96 from 0, 1 and 10 km, the altitude set from 4
 // and 30 km).
 struct ChannelMatrixTable {
   std::vector<double> altitude_m;      // strictly ascending, at least one
