@@ -12,7 +12,7 @@ D65 white whose Y is the scene's brightest sky view):
   and also per camera altitude (fitted on the fit set);
 - "oracle": fitted on each eval scene's (and band's) own views, the best a least-squares matrix can do.
 
-With --ciede (needs scipy, about 40 min on 2 cores): matrices that minimise CIEDE2000 itself instead of
+With --ciede (needs scipy; 5.4 min on 2 cores with a fit set of 3 altitudes, longer with 9): matrices that minimise CIEDE2000 itself instead of
 the relative XYZ residual, the p-norm (mean of dE^p)^(1/p) of the fit views' CIEDE2000 by Nelder-Mead
 from the least-squares matrix (p = 2: a least-squares fit in CIEDE2000; p = 16: close to the
 minimax): per sun zenith, per sun zenith and camera altitude (the engine's; this row reproduces
