@@ -171,11 +171,10 @@ double whiteFor(const ColourSample& s, const std::map<std::pair<double, double>,
   return s.kind == "white" ? s.xyz.y : white_y.at({s.sun_zenith_deg, s.altitude_m});
 }
 
-}  // namespace
-
-double ciede2000Norm(const ChannelMatrix& m, const std::vector<ColourSample>& samples, double p) {
+// ciede2000Norm with the scene whites given (a fit evaluates it thousands of times on one set).
+double ciede2000NormWithWhites(const ChannelMatrix& m, const std::vector<ColourSample>& samples,
+                               const std::map<std::pair<double, double>, double>& white_y, double p) {
   if (!(p >= 1)) throw std::invalid_argument("ciede2000Norm: p must be >= 1");
-  const auto white_y = sceneWhites(samples);
   double sum = 0;
   size_t n = 0;
   for (const ColourSample& s : samples) {
@@ -185,6 +184,12 @@ double ciede2000Norm(const ChannelMatrix& m, const std::vector<ColourSample>& sa
   }
   if (n == 0) throw std::runtime_error("ciede2000Norm: no samples with Y > 0");
   return std::pow(sum / static_cast<double>(n), 1.0 / p);
+}
+
+}  // namespace
+
+double ciede2000Norm(const ChannelMatrix& m, const std::vector<ColourSample>& samples, double p) {
+  return ciede2000NormWithWhites(m, samples, sceneWhites(samples), p);
 }
 
 ChannelMatrix fitChannelToCiede2000(const std::vector<ColourSample>& samples, double p) {
@@ -200,12 +205,13 @@ ChannelMatrix fitChannelToCiede2000(const std::vector<ColourSample>& samples, do
       for (int c = 0; c < 3; ++c) m.m[r][c] += x[static_cast<size_t>(3 * r + c)] * scale[r];
     return m;
   };
+  const auto white_y = sceneWhites(samples);
   NelderMeadOptions o;
   o.x_tolerance = 1e-7;  // 1e-7 of a row's scale: far below what moves a CIEDE2000 digit
   o.f_tolerance = 1e-9;
   const NelderMeadResult r = minimiseNelderMead(
-      [&](const std::vector<double>& x) { return ciede2000Norm(matrixOf(x), samples, p); }, std::vector<double>(9, 0.0),
-      o);
+      [&](const std::vector<double>& x) { return ciede2000NormWithWhites(matrixOf(x), samples, white_y, p); },
+      std::vector<double>(9, 0.0), o);
   if (!r.converged)
     throw std::runtime_error("fitChannelToCiede2000: Nelder-Mead did not converge in " +
                              std::to_string(r.evaluations) + " evaluations");
